@@ -1,0 +1,47 @@
+# camless: the two commands are `make reproduce` and `make test`.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.camless-installed
+CORES  ?= 2
+
+.PHONY: install reproduce report test test-all smoke bench lint clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+## Full reproduction: every stage of config.yaml on $(CORES) cores, then the report.
+reproduce: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES)
+	$(BIN)/snakemake --report results/report.html
+	@echo "report: results/report.html   claims: results/claims.csv"
+
+report: $(STAMP)
+	$(BIN)/snakemake --report results/report.html
+
+## Test suite (fast tests + the smoke workflow on a temporary copy of the repo).
+test: $(STAMP)
+	$(BIN)/python -m pytest -m "not slow"
+
+## Everything, slow tests included.
+test-all: $(STAMP)
+	$(BIN)/python -m pytest
+
+## The smoke workflow in place (reduced sizes, 2 cores).
+smoke: $(STAMP)
+	$(BIN)/snakemake --workflow-profile workflow/profiles/ci
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/run.py
+
+lint: $(STAMP)
+	$(BIN)/ruff check src workflow tests benchmarks
+	$(BIN)/snakemake --lint
+
+clean:
+	rm -rf results .snakemake

@@ -1,0 +1,24 @@
+# camless: end-to-end reproduction of "Charge Mixing Model and Robust Tracking Control for
+# Mechatronic Engines".  `snakemake` (workflow/profiles/default: 2 cores) runs everything;
+# `snakemake --report results/report.html` collects the figures and the claims table.
+#
+# Parsing stays light: only PyYAML, jsonschema and small stdlib-only camless modules are
+# imported here; the numerical stack is imported inside the jobs.
+
+
+configfile: "config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/actuator.smk"
+include: "workflow/rules/claims.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        ALL_TARGETS,
+        "results/claims.csv",

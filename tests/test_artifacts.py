@@ -1,0 +1,133 @@
+"""camless.artifacts: provenance, units, determinism, atomicity, clear read errors."""
+
+import hashlib
+import os
+
+import h5py
+import numpy as np
+import pytest
+
+from camless import __version__
+from camless.artifacts import (
+    ArtifactError,
+    Data,
+    params_sha256,
+    read_artifact,
+    write_artifact,
+)
+
+PARAMS = {"k_st_A_per_m": 100.0, "grid": {"n": 5, "f": [1.0, 2.0]}, "name": "x"}
+
+
+def _write(path, **kw):
+    data = {
+        "f": Data(np.linspace(1, 100, 7), "Hz", "grid"),
+        "H": Data(np.exp(1j * np.arange(7.0)), "m/m"),
+        "group/matrix": Data(np.eye(3), "1/s"),
+        "group/labels": Data(["x_p", "v_p"], ""),
+        "flag": Data(True, ""),
+    }
+    return write_artifact(path, stage="demo", params=kw.get("params", PARAMS), data=data,
+                          attrs={"status": "ok"}, code_sha256="abc")
+
+
+def _sha(path):
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def test_roundtrip_provenance_and_units(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    art = read_artifact(p, stage="demo", require=["f", "group/matrix"])
+    assert art.stage == "demo"
+    assert art.params == PARAMS
+    assert art.attrs["camless_version"] == __version__
+    assert art.attrs["params_sha256"] == params_sha256(PARAMS)
+    assert art.attrs["code_sha256"] == "abc"
+    assert art.attrs["status"] == "ok"
+    np.testing.assert_array_equal(art["H"], np.exp(1j * np.arange(7.0)))
+    assert list(art["group/labels"]) == ["x_p", "v_p"]
+    assert art.units == {"f": "Hz", "H": "m/m", "group/matrix": "1/s", "group/labels": "",
+                         "flag": ""}
+    with h5py.File(p) as h5:  # every dataset carries a units attribute
+        names = []
+        h5.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+        assert all("units" in h5[n].attrs for n in names)
+
+
+def test_params_hash_is_order_independent():
+    a = {"a": 1, "b": {"c": 2, "d": 3}}
+    b = {"b": {"d": 3, "c": 2}, "a": 1}
+    assert params_sha256(a) == params_sha256(b)
+    assert params_sha256(a) != params_sha256({"a": 2, "b": {"c": 2, "d": 3}})
+
+
+def test_same_input_same_bytes(tmp_path):
+    p1 = _write(tmp_path / "one.h5")
+    os.utime(p1, (0, 0))
+    p2 = _write(tmp_path / "two.h5")
+    assert _sha(p1) == _sha(p2)
+    p3 = _write(tmp_path / "three.h5", params={**PARAMS, "k_st_A_per_m": 101.0})
+    assert _sha(p3) != _sha(p1)
+
+
+def test_failed_write_leaves_nothing_and_keeps_old_file(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    before = _sha(p)
+    with pytest.raises(TypeError):
+        write_artifact(p, stage="demo", params={}, data={"bad": Data({"not": "array"}, "")})
+    assert _sha(p) == before  # the previous complete file is untouched
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["a.h5"]  # no temporary left
+    with pytest.raises(TypeError):
+        write_artifact(tmp_path / "new.h5", stage="demo", params={}, data={"x": np.ones(2)})
+    assert not (tmp_path / "new.h5").exists()
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(ArtifactError, match=r"nope\.h5: artifact does not exist"):
+        read_artifact(tmp_path / "nope.h5")
+
+
+def test_truncated_file(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    cut = tmp_path / "cut.h5"
+    cut.write_bytes(p.read_bytes()[: p.stat().st_size // 2])
+    with pytest.raises(ArtifactError, match=r"cut\.h5: truncated or corrupt"):
+        read_artifact(cut)
+
+
+def test_not_hdf5(tmp_path):
+    p = tmp_path / "text.h5"
+    p.write_text("claim,value\n")
+    with pytest.raises(ArtifactError, match=r"text\.h5: not an HDF5 file"):
+        read_artifact(p)
+
+
+def test_foreign_hdf5_without_provenance(tmp_path):
+    p = tmp_path / "foreign.h5"
+    with h5py.File(p, "w") as h5:
+        h5["x"] = np.ones(3)
+    with pytest.raises(ArtifactError, match=r"foreign\.h5: missing provenance attribute"):
+        read_artifact(p)
+
+
+def test_wrong_stage(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    with pytest.raises(ArtifactError, match=r"a\.h5: written by stage 'demo', expected other"):
+        read_artifact(p, stage="other")
+    read_artifact(p, stage=["other", "demo"])
+
+
+def test_missing_dataset(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    with pytest.raises(ArtifactError, match=r"a\.h5: missing dataset\(s\) gain"):
+        read_artifact(p, stage="demo", require=["f", "gain"])
+    art = read_artifact(p)
+    with pytest.raises(ArtifactError, match="no dataset 'zzz'"):
+        art["zzz"]
+
+
+def test_read_only(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    before = _sha(p)
+    read_artifact(p)
+    assert _sha(p) == before

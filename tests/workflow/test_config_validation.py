@@ -1,0 +1,132 @@
+"""Invalid configurations stop the run before any job, naming the key and what is allowed."""
+
+import copy
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from camless.actuator.checks import check_actuator_config
+from camless.configcheck import ConfigError, load_schema, validate_config
+
+REPO = Path(__file__).resolve().parents[2]
+SCHEMA = load_schema(REPO / "workflow/schemas/config.schema.yaml")
+CONFIG = yaml.safe_load((REPO / "config.yaml").read_text())
+
+
+def _checks():
+    """The cross-field checks the Snakefile runs (see workflow/rules/common.smk)."""
+    return [lambda cfg: check_actuator_config(cfg, REPO)]
+
+
+def _set(cfg, dotted, value):
+    *head, last = dotted.split(".")
+    node = cfg
+    for key in head:
+        node = node[key]
+    if value is _DELETE:
+        del node[last]
+    else:
+        node[last] = value
+
+
+_DELETE = object()
+
+# (dotted key to change, new value, substrings the message must contain)
+BAD = [
+    # wrong types
+    ("actuator.inner_loop.k_st_A_per_m", "100", ["actuator.inner_loop.k_st_A_per_m", "number"]),
+    ("actuator.inner_loop.x_peq_mm", None, ["actuator.inner_loop.x_peq_mm", "number"]),
+    ("actuator.h1.n_frequencies", 99.5, ["actuator.h1.n_frequencies", "integer"]),
+    ("actuator.h1.n_frequencies", "many", ["actuator.h1.n_frequencies", "integer"]),
+    ("actuator.table", 3, ["actuator.table", "string"]),
+    ("actuator.inner_loop", [1, 2], ["actuator.inner_loop", "object"]),
+    ("actuator.h1", "1-100 Hz", ["actuator.h1", "object"]),
+    # out of range
+    ("actuator.inner_loop.k_st_A_per_m", 0, ["actuator.inner_loop.k_st_A_per_m", "> 0"]),
+    ("actuator.inner_loop.k_st_A_per_m", -5.0, ["actuator.inner_loop.k_st_A_per_m", "> 0"]),
+    ("actuator.inner_loop.k_st_A_per_m", 1e6, ["actuator.inner_loop.k_st_A_per_m", "<= 10000"]),
+    ("actuator.inner_loop.x_peq_mm", 0.0, ["actuator.inner_loop.x_peq_mm", "> 0"]),
+    ("actuator.inner_loop.x_peq_mm", 25.0, ["actuator.inner_loop.x_peq_mm", "<= 10"]),
+    ("actuator.h1.f_min_Hz", -1.0, ["actuator.h1.f_min_Hz", "> 0"]),
+    ("actuator.h1.f_max_Hz", 0, ["actuator.h1.f_max_Hz", "> 0"]),
+    ("actuator.h1.n_frequencies", 2, ["actuator.h1.n_frequencies", ">= 3"]),
+    ("actuator.table", "data/actuator/table_3_1.txt", ["actuator.table", r"\.csv$"]),
+    # unknown keys
+    ("actuator.inner_loop.k_st", 100.0, ["unknown key 'actuator.inner_loop.k_st'",
+                                         "k_st_A_per_m"]),
+    ("actuator.h1.n_points", 10, ["unknown key 'actuator.h1.n_points'", "n_frequencies"]),
+    ("actuatr", {}, ["unknown key 'actuatr'", "actuator"]),
+    # missing keys
+    ("actuator.inner_loop.x_peq_mm", _DELETE, ["missing key 'actuator.inner_loop.x_peq_mm'",
+                                               "number"]),
+    ("actuator.h1", _DELETE, ["missing key 'actuator.h1'"]),
+    ("actuator.table", _DELETE, ["missing key 'actuator.table'"]),
+    # cross-field
+    ("actuator.inner_loop.x_peq_mm", 4.5, ["actuator.inner_loop.x_peq_mm", "p_s",
+                                           "x_peq_mm < 3.98"]),
+    ("actuator.h1.f_min_Hz", 200.0, ["actuator.h1.f_min_Hz", "actuator.h1.f_max_Hz"]),
+    ("actuator.table", "data/actuator/nonexistent.csv", ["actuator.table", "does not exist"]),
+]
+
+
+def test_the_shipped_configs_are_valid():
+    validate_config(CONFIG, SCHEMA, _checks())
+    smoke = copy.deepcopy(CONFIG)
+    from snakemake.utils import update_config
+
+    update_config(smoke, yaml.safe_load((REPO / "config/smoke.yaml").read_text()))
+    validate_config(smoke, SCHEMA, _checks())
+
+
+def test_smoke_config_changes_sizes_only():
+    """Every key the smoke file overrides is a size (grid points, cases, durations)."""
+    smoke = yaml.safe_load((REPO / "config/smoke.yaml").read_text())
+
+    def leaves(node, prefix=""):
+        for k, v in node.items():
+            key = f"{prefix}.{k}" if prefix else k
+            yield from leaves(v, key) if isinstance(v, dict) else [key]
+
+    size_words = ("n_", "num_", "_count", "duration", "n_periods", "cycles", "frames", "points")
+    for key in leaves(smoke):
+        assert any(w in key.rsplit(".", 1)[-1] for w in size_words), key
+
+
+@pytest.mark.parametrize(("key", "value", "expect"), BAD,
+                         ids=[f"{k}={v!r}"[:60] for k, v, _ in BAD])
+def test_bad_config_is_rejected_with_key_and_allowed(key, value, expect):
+    cfg = copy.deepcopy(CONFIG)
+    _set(cfg, key, value)
+    with pytest.raises(ConfigError) as info:
+        validate_config(cfg, SCHEMA, _checks())
+    msg = str(info.value)
+    for part in expect:
+        if part.startswith("\\") or "$" in part:
+            assert part.replace("\\", "") in msg, msg
+        else:
+            assert part in msg, msg
+
+
+def test_all_problems_reported_at_once():
+    cfg = copy.deepcopy(CONFIG)
+    cfg["actuator"]["inner_loop"]["k_st_A_per_m"] = -1
+    cfg["actuator"]["h1"]["n_frequencies"] = 1
+    with pytest.raises(ConfigError) as info:
+        validate_config(cfg, SCHEMA, _checks())
+    assert "k_st_A_per_m" in str(info.value) and "n_frequencies" in str(info.value)
+
+
+@pytest.mark.workflow
+def test_snakemake_stops_before_any_job(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("actuator:\n  inner_loop:\n    k_st_A_per_m: -3\n")
+    snakemake = Path(sys.executable).with_name("snakemake")
+    proc = subprocess.run([str(snakemake), "-n", "--cores", "1", "--configfile", str(bad)],
+                          cwd=REPO, capture_output=True, text=True, timeout=120)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "actuator.inner_loop.k_st_A_per_m" in out and "> 0" in out
+    assert "Job stats" not in out and "rule " not in out.split("invalid configuration")[0]

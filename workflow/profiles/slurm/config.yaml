@@ -1,0 +1,30 @@
+# SLURM cluster via snakemake-executor-plugin-slurm.
+# Use as: snakemake --workflow-profile workflow/profiles/slurm
+# Set your account/partition with --default-resources slurm_account=... slurm_partition=...
+# or edit default-resources below.  Resources per rule (README "Running on SLURM"):
+#   light stages (linearization, H1, plots, claims): 1 CPU, 1 GB, 5 min;
+#   later sweep stages set their own in set-resources.
+executor: slurm
+jobs: 100
+rerun-incomplete: true
+rerun-triggers: [mtime, params, input, code]
+latency-wait: 60
+retries: 1
+default-resources:
+  slurm_partition: "main"
+  runtime: 10
+  mem_mb: 1000
+  cpus_per_task: 1
+set-resources:
+  actuator_linearization:
+    runtime: 5
+    mem_mb: 500
+  actuator_h1:
+    runtime: 5
+    mem_mb: 1000
+  plot_actuator_h1:
+    runtime: 5
+    mem_mb: 1000
+  claims:
+    runtime: 5
+    mem_mb: 500

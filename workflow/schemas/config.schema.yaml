@@ -1,0 +1,11 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  camless configuration. Each strand's section lives in its own file next to this one
+  (inlined by camless.configcheck.load_schema). Every key is required and no other keys are
+  allowed, so that a typo stops the run before any job.
+type: object
+additionalProperties: false
+required: [actuator]
+properties:
+  actuator:
+    $ref: actuator.schema.yaml

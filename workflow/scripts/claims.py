@@ -1,0 +1,27 @@
+"""Join every strand's thesis claims with its reproduced values -> results/claims.{csv,h5}."""
+
+from camless.artifacts import Data, read_artifact, write_artifact
+from camless.claims import COLUMNS, build_table, load_thesis_claims, write_csv
+from camless.runlog import stage_log
+
+with stage_log(snakemake.log[0], snakemake.rule) as log:
+    rows = []
+    for strand, reproduced_h5, thesis_csv in zip(snakemake.params.strands,
+                                                 snakemake.input.reproduced,
+                                                 snakemake.input.thesis, strict=True):
+        art = read_artifact(reproduced_h5, stage=f"claims_{strand}", require=["claim", "value"])
+        values = dict(zip(art["claim"].tolist(), art["value"].tolist(), strict=True))
+        strand_rows = build_table(load_thesis_claims(thesis_csv), values)
+        for row in strand_rows:
+            log.info("%s: thesis %s, reproduced %s %s -> %s", row["claim"], row["thesis_value"],
+                     row["reproduced_value"], row["unit"], row["verdict"])
+        rows.extend(strand_rows)
+    write_csv(rows, snakemake.output.csv)
+    write_artifact(
+        snakemake.output.h5,
+        stage=snakemake.rule,
+        params={"strands": list(snakemake.params.strands)},
+        code_sha256=snakemake.params.code,
+        data={col: Data([r[col] for r in rows], "", f"claims table column {col}")
+              for col in COLUMNS},
+    )
