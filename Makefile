@@ -17,7 +17,7 @@ install: $(STAMP)
 
 ## Full reproduction: every stage of config.yaml on $(CORES) cores, then the report.
 reproduce: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES)
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default --cores $(CORES)
 	$(BIN)/snakemake --report results/report.html
 	@echo "report: results/report.html   claims: results/claims.csv"
 

@@ -131,3 +131,35 @@ def test_read_only(tmp_path):
     before = _sha(p)
     read_artifact(p)
     assert _sha(p) == before
+
+
+def test_killed_writer_leaves_no_file_that_looks_whole(tmp_path):
+    """SIGKILL during a large write: the final name never appears (only a hidden temporary)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    target = tmp_path / "big.h5"
+    code = (
+        "import numpy as np\n"
+        "from camless.artifacts import Data, write_artifact\n"
+        f"write_artifact({str(target)!r}, stage='big', params={{}},\n"
+        "    data={f'x{i}': Data(np.random.default_rng(i).random(2_000_000), '1')\n"
+        "          for i in range(40)})\n"
+    )
+    proc = subprocess.Popen([sys.executable, "-c", code])
+    deadline = time.monotonic() + 60
+    while not list(tmp_path.glob(".big.h5.*.tmp")) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    time.sleep(0.2)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert proc.returncode == -signal.SIGKILL, "the writer finished before it could be killed"
+    assert not target.exists()
+    with pytest.raises(ArtifactError, match="does not exist"):
+        read_artifact(target)
+    # the rerun (rerun-incomplete) replaces it and sweeps the stale temporary away
+    write_artifact(target, stage="big", params={}, data={"x": Data(np.ones(3), "1")})
+    assert read_artifact(target, stage="big")["x"].size == 3
+    assert [p.name for p in tmp_path.iterdir()] == ["big.h5"]

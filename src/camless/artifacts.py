@@ -153,6 +153,10 @@ def write_artifact(
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    # a killed earlier writer of this same target may have left its temporary behind; one job
+    # writes a given output at a time (Snakemake's guarantee), so these are stale
+    for stale in path.parent.glob(f".{path.name}.*.tmp"):
+        stale.unlink(missing_ok=True)
     fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     tmp = Path(tmp_name)

@@ -18,6 +18,7 @@ Kinds
 from __future__ import annotations
 
 import csv
+import html
 import math
 import os
 import re
@@ -26,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["COLUMNS", "ClaimError", "ThesisClaim", "build_table", "load_thesis_claims",
-           "verdict", "write_csv"]
+           "verdict", "write_csv", "write_html"]
 
 COLUMNS = ("claim", "thesis_ref", "thesis_value", "reproduced_value", "unit", "tolerance",
            "verdict")
@@ -156,5 +157,35 @@ def write_csv(rows: Iterable[Mapping[str, str]], path: str | os.PathLike) -> Pat
         writer = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
         writer.writeheader()
         writer.writerows(rows)
+    os.replace(tmp, path)
+    return path
+
+
+_VERDICT_STYLE = {"reproduced": "#d8f0d8", "not reproduced": "#f6d5d5", "not computed": "#eee"}
+
+
+def write_html(rows: Iterable[Mapping[str, str]], path: str | os.PathLike) -> Path:
+    """Write the claims table as a self-contained HTML page (for the report), atomically."""
+    rows = list(rows)
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in COLUMNS)
+    body = []
+    for r in rows:
+        style = _VERDICT_STYLE.get(r["verdict"], "#fff")
+        cells = "".join(f"<td>{html.escape(str(r[c]))}</td>" for c in COLUMNS)
+        body.append(f'<tr style="background:{style}">{cells}</tr>')
+    n_ok = sum(r["verdict"] == "reproduced" for r in rows)
+    page = (
+        "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>camless claims</title>"
+        "<style>body{font-family:sans-serif;font-size:13px}table{border-collapse:collapse}"
+        "td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}</style></head><body>"
+        f"<h2>Claims: the thesis beside the pipeline</h2><p>{n_ok} of {len(rows)} "
+        "claims reproduced.</p>"
+        f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+        "</body></html>\n"
+    )
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(page)
     os.replace(tmp, path)
     return path

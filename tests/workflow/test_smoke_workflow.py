@@ -58,7 +58,7 @@ def smoke(tmp_path_factory):
 def test_smoke_outputs_and_report(smoke):
     results = smoke / "results"
     for rel in ("actuator/linearization.h5", "actuator/h1.h5", "actuator/fig_3_5a_h1.png",
-                "claims.csv", "claims.h5"):
+                "claims.csv", "claims.html", "claims.h5"):
         assert (results / rel).is_file(), rel
     h1 = read_artifact(results / "actuator/h1.h5", stage="actuator_h1", require=["f", "H1"])
     assert h1["f"].size == 199  # config/smoke.yaml size, not the full grid
@@ -73,7 +73,8 @@ def test_smoke_outputs_and_report(smoke):
     _run(smoke, "--workflow-profile", "workflow/profiles/ci", "--report",
          "results/report.html")
     html = (results / "report.html").read_text()
-    assert "fig_3_5a_h1.png" in html and "claims.csv" in html
+    assert "fig_3_5a_h1.png" in html and "claims.csv" in html and "claims.html" in html
+    assert "Reproduces" in html  # figure captions name the thesis figure
 
 
 def test_rerun_is_byte_identical(smoke):

@@ -14,6 +14,11 @@ rule claims:
             caption="../report/claims.rst",
             category="Claims",
         ),
+        html=report(
+            f"{RESULTS}/claims.html",
+            caption="../report/claims.rst",
+            category="Claims",
+        ),
         h5=f"{RESULTS}/claims.h5",
     params:
         strands=CLAIM_STRANDS,

@@ -1,7 +1,7 @@
 """Join every strand's thesis claims with its reproduced values -> results/claims.{csv,h5}."""
 
 from camless.artifacts import Data, read_artifact, write_artifact
-from camless.claims import COLUMNS, build_table, load_thesis_claims, write_csv
+from camless.claims import COLUMNS, build_table, load_thesis_claims, write_csv, write_html
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -17,6 +17,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                      row["reproduced_value"], row["unit"], row["verdict"])
         rows.extend(strand_rows)
     write_csv(rows, snakemake.output.csv)
+    write_html(rows, snakemake.output.html)
     write_artifact(
         snakemake.output.h5,
         stage=snakemake.rule,
