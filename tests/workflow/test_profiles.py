@@ -29,4 +29,14 @@ def test_slurm_profile_dry_run():
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
     assert "workflow/profiles/slurm" in out
-    assert "slurm_partition=main" in out and "runtime=5" in out
+    assert "slurm_partition=main" in out and "Job stats" in out
+
+
+def test_slurm_resources_name_existing_rules():
+    import yaml
+
+    profile = yaml.safe_load((REPO / "workflow/profiles/slurm/config.yaml").read_text())
+    rules = set(_run("--list-rules").stdout.split())
+    assert set(profile["set-resources"]) <= rules
+    for name, res in profile["set-resources"].items():
+        assert res["runtime"] > 0 and res["mem_mb"] > 0, name
