@@ -1,0 +1,90 @@
+"""Valve-timing studies, sensitivity and claims computed from simulation results."""
+
+import numpy as np
+import pytest
+
+from camless.engine.claims import (
+    asynchronous_intake_claim,
+    calibration_claims,
+    eta_monotone_claim,
+    exhaust_retard_claims,
+    intake_retard_claim,
+)
+from camless.engine.studies import (
+    apply_case,
+    run_case,
+    sensitivity_grid,
+    studies_from_config,
+    summarize,
+    with_lift_profile,
+)
+
+
+@pytest.fixture(scope="module")
+def studies(model):
+    from pathlib import Path
+
+    import yaml
+    cfg = yaml.safe_load((Path(__file__).resolve().parents[2] / "config.yaml").read_text())
+    return studies_from_config(cfg["engine"]["studies"])
+
+
+def test_cases_from_config(studies, model):
+    names = {s: [c.name for c in cs] for s, cs in studies.items()}
+    assert names["intake_timing"] == ["advance", "nominal", "retard"]
+    retard = next(c for c in studies["intake_timing"] if c.name == "retard")
+    m = apply_case(model, retard)
+    for v0, v1 in zip(model.valves, m.valves, strict=True):
+        d = 10.0 if v0.kind == 0 else 0.0
+        assert v1.open_cad == v0.open_cad + d and v1.close_cad == v0.close_cad + d
+    asy = next(c for c in studies["intake_sync"] if c.name == "asynchronous")
+    m = apply_case(model, asy)
+    by = {v.name: v for v in m.valves}
+    assert by["intake_2"].open_cad == 52.0 and by["intake_2"].close_cad == 180.0
+    assert by["intake_1"].open_cad == 32.0
+
+
+def test_with_lift_profile(model):
+    m = with_lift_profile(model, 10e-3, 20.0)
+    assert all(v.max_lift_m == 10e-3 and v.ramp_cad == 20.0 for v in m.valves)
+    with pytest.raises(ValueError):
+        with_lift_profile(model, None, 100.0)
+
+
+def test_thesis_conclusions_hold_for_nominal_profile(model, options, studies, config):
+    eta = config["engine"]["twozone"]["eta"]
+    s = {c.label: summarize(run_case(model, c, eta, options, flows=False))
+         for cs in studies.values() for c in cs}
+    assert intake_retard_claim(s["intake_timing/nominal"].mixing_degree,
+                               s["intake_timing/retard"].mixing_degree).holds
+    ex = exhaust_retard_claims(s["exhaust_timing/nominal"].mixing_degree,
+                               s["exhaust_timing/retard"].mixing_degree,
+                               s["exhaust_timing/nominal"].m2_ivo_kg,
+                               s["exhaust_timing/retard"].m2_ivo_kg,
+                               s["exhaust_timing/nominal"].T2_ivo_K,
+                               s["exhaust_timing/retard"].T2_ivo_K)
+    assert all(c.holds for c in ex)
+    assert asynchronous_intake_claim(s["intake_sync/synchronous"].m2_ivc_kg,
+                                     s["intake_sync/asynchronous"].m2_ivc_kg).holds
+    # intake shifts leave the state at IVO of the residual... only the IVO angle changes
+    assert s["intake_timing/retard"].ivo_cad == 42.0
+
+
+def test_sensitivity_grid_skips_infeasible_profiles(model, options, studies):
+    small = {"intake_sync": studies["intake_sync"]}
+    rows = sensitivity_grid(model, small, 8.0, [6e-3, 10e-3], [20.0, 70.0], options)
+    assert [(r[0], r[1]) for r in rows] == [(6e-3, 20.0), (10e-3, 20.0)]
+    assert set(rows[0][2]) == {"intake_sync/synchronous", "intake_sync/asynchronous"}
+
+
+def test_claim_functions_can_fail():
+    assert not intake_retard_claim(0.05, 0.04).holds
+    assert intake_retard_claim(0.05, 0.06).value == pytest.approx(1.2)
+    ex = exhaust_retard_claims(0.05, 0.06, 30e-6, 31e-6, 700.0, 690.0)
+    assert [c.holds for c in ex] == [True, False, True]
+    assert not asynchronous_intake_claim(28e-6, 29e-6).holds
+    assert not eta_monotone_claim([0, 1, 2], [0.0, 0.01, 0.005]).holds
+    assert eta_monotone_claim(np.array([1.0, 2.0]), np.array([0.01, 0.02])).value == \
+        pytest.approx(0.01)
+    c = calibration_claims(0.80, 2.5, 0.85, 2.0)
+    assert [x.holds for x in c] == [True, False]

@@ -1,0 +1,81 @@
+"""Lift profiles and compressible orifice flow (2.10)-(2.12)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from camless.engine.valves import (
+    INTAKE,
+    ValveProfile,
+    critical_pressure_ratio,
+    flow_function,
+    orifice_flow,
+)
+
+VALVE = ValveProfile("intake_1", INTAKE, 32.0, 180.0, 8e-3, 30.0, 34e-3)
+
+
+def test_lift_shape():
+    th = np.array([0.0, 32.0, 47.0, 62.0, 100.0, 150.0, 165.0, 180.0, 200.0])
+    lift = VALVE.lift(th)
+    np.testing.assert_allclose(lift, [0, 0, 4e-3, 8e-3, 8e-3, 8e-3, 4e-3, 0, 0], atol=1e-15)
+    assert VALVE.curtain_area(100.0) == pytest.approx(math.pi * 34e-3 * 8e-3)
+
+
+@pytest.mark.parametrize("point", [32.0, 62.0, 150.0, 180.0])
+def test_lift_is_c1(point):
+    """Value and slope continuous at every ramp end (one-sided differences agree)."""
+    h = 1e-5
+    left = (VALVE.lift(point) - VALVE.lift(point - h)) / h
+    right = (VALVE.lift(point + h) - VALVE.lift(point)) / h
+    assert abs(VALVE.lift(point + h) - VALVE.lift(point - h)) < 1e-9
+    assert abs(left - right) < 1e-6 * 8e-3 / 30.0 * 1e3
+
+
+def test_ramps_longer_than_opening_rejected():
+    with pytest.raises(ValueError, match="ramps"):
+        ValveProfile("x", INTAKE, 0.0, 50.0, 8e-3, 30.0, 34e-3)
+
+
+@pytest.mark.parametrize("gamma", [1.3, 1.35, 1.4])
+def test_flow_function_continuous_at_critical_ratio(gamma):
+    rc = critical_pressure_ratio(gamma)
+    choked = flow_function(rc - 1e-12, gamma, 1.0)
+    unchoked = flow_function(rc + 1e-12, gamma, 1.0)
+    assert unchoked == pytest.approx(choked, rel=1e-9)
+    assert choked == pytest.approx(
+        math.sqrt(gamma * (2 / (gamma + 1)) ** ((gamma + 1) / (gamma - 1))))
+
+
+def test_flow_function_monotone_and_zero_at_one():
+    r = np.linspace(0.01, 1.0, 400)
+    phi = np.array([flow_function(x, 1.35, 0.995) for x in r])
+    assert phi[-1] == 0.0
+    assert np.all(np.diff(phi) <= 1e-15)
+    # the linear end joins continuously
+    assert flow_function(0.995 + 1e-12, 1.35, 0.995) == pytest.approx(
+        flow_function(0.995 - 1e-12, 1.35, 0.995), rel=1e-8)
+
+
+def test_orifice_flow_matches_isentropic_nozzle():
+    """(2.10) against rho* u* A from the isentropic relations, computed independently."""
+    R, g, cd, area = 287.0, 1.4, 0.85, 5e-4
+    p0, T0 = 1.0e5, 300.0
+    for r in (0.95, 0.8, 0.6):
+        p_star = r * p0
+        T_star = T0 * r ** ((g - 1) / g)
+        u = math.sqrt(2 * g / (g - 1) * R * (T0 - T_star))
+        expected = cd * area * p_star / (R * T_star) * u
+        mdot, v = orifice_flow(cd, area, p0, T0, p_star, 500.0, R, g, 1.0)
+        assert mdot == pytest.approx(expected, rel=1e-12)
+        assert v > 0
+
+
+def test_orifice_flow_reversal():
+    R, g = 287.0, 1.35
+    m_in, _ = orifice_flow(0.85, 1e-4, 1.0e5, 400.0, 0.7e5, 400.0, R, g, 0.995)
+    m_out, _ = orifice_flow(0.85, 1e-4, 0.7e5, 400.0, 1.0e5, 400.0, R, g, 0.995)
+    assert m_in > 0 > m_out
+    assert m_out == pytest.approx(-m_in, rel=1e-14)
+    assert orifice_flow(0.85, 0.0, 1.0e5, 400.0, 0.7e5, 400.0, R, g, 0.995) == (0.0, 0.0)
