@@ -1,0 +1,84 @@
+"""Thesis claims of the analytic Volterra model (section 3.3.2), computed from artifact arrays.
+
+Each function takes the arrays stored by the stages (GFRF grids, spectra, sweeps) and returns
+``{claim_id: value}``; ids match ``data/volterra/thesis_claims.csv``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["fundamental_amplitude_claims", "h2_peak_claims", "harmonic_peak_claims"]
+
+
+def h2_peak_claims(f1_hz, f2_hz, h2) -> dict[str, float]:
+    """Location of the largest ``|H2(j w1, j w2)|`` (Fig. 3.5b: "near (25 Hz, -25 Hz)").
+
+    Parameters
+    ----------
+    f1_hz, f2_hz : ndarray, shapes (F1,), (F2,)
+        Grid axes [Hz].
+    h2 : ndarray, shape (F1, F2)
+
+    Returns
+    -------
+    dict
+        ``h2_peak_abs_f1`` = ``|f1|`` at the peak [Hz], ``h2_peak_f1_plus_f2`` = ``f1 + f2`` at
+        the peak [Hz] (0 on the anti-diagonal, where (3.10) feeds Y(0)).
+    """
+    mag = np.abs(np.asarray(h2))
+    i, j = np.unravel_index(np.argmax(mag), mag.shape)
+    f1, f2 = float(np.asarray(f1_hz)[i]), float(np.asarray(f2_hz)[j])
+    return {"h2_peak_abs_f1": abs(f1), "h2_peak_f1_plus_f2": f1 + f2}
+
+
+def harmonic_peak_claims(f_hz, Y, valid, harmonics=(0, 2, 3, 4)) -> dict[str, float]:
+    """Input frequency [Hz] at which each nonlinear harmonic is largest (Fig. 3.6).
+
+    Parameters
+    ----------
+    f_hz : ndarray, shape (F,)
+    Y : ndarray of complex, shape (F, H)
+        Harmonics at one amplitude (model or simulation).
+    valid : ndarray of bool, shape (F,)
+        Tones to consider.
+    """
+    f = np.asarray(f_hz, dtype=float)
+    mag = np.where(np.asarray(valid, bool)[:, None], np.abs(np.asarray(Y)), -np.inf)
+    return {f"y{m}_peak_frequency": float(f[int(np.argmax(mag[:, m]))]) for m in harmonics}
+
+
+def fundamental_amplitude_claims(f_hz, amplitude, Y, valid, f_resonance_hz):
+    """Does the normalized fundamental ``|Y(jw)|/A`` at resonance fall as A grows (Fig. 3.7)?
+
+    Parameters
+    ----------
+    f_hz : ndarray, shape (F,)
+    amplitude : ndarray, shape (K,)
+        Increasing input amplitudes [m].
+    Y : ndarray of complex, shape (K, F, H)
+    valid : ndarray of bool, shape (K, F)
+    f_resonance_hz : float
+        Resonance of ``|H1|``; the nearest grid frequency is used.
+
+    Returns
+    -------
+    value : float
+        1.0 if ``|Y1|/A`` strictly decreases over the amplitudes whose resonance tone is valid,
+        else 0.0; NaN if fewer than two amplitudes are valid there.
+    used : ndarray of bool, shape (K,)
+        Amplitudes that entered the comparison.
+    normalized : ndarray, shape (K,)
+        ``|Y1|/A`` at the resonance tone (NaN where invalid).
+    """
+    f = np.asarray(f_hz, dtype=float)
+    amp = np.asarray(amplitude, dtype=float)
+    if np.any(np.diff(amp) <= 0):
+        raise ValueError("amplitudes must increase")
+    i = int(np.argmin(np.abs(f - f_resonance_hz)))
+    used = np.asarray(valid, bool)[:, i]
+    normalized = np.where(used, np.abs(np.asarray(Y)[:, i, 1]) / amp, np.nan)
+    if used.sum() < 2:
+        return float("nan"), used, normalized
+    x = normalized[used]
+    return float(np.all(np.diff(x) < 0)), used, normalized
