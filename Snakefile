@@ -14,6 +14,8 @@ report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/actuator.smk"
+include: "workflow/rules/actuator_volterra.smk"
+include: "workflow/rules/engine.smk"
 include: "workflow/rules/claims.smk"
 
 

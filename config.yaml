@@ -23,3 +23,178 @@ actuator:
     f_max_Hz: 100.0
     # Size: grid points on [f_min_Hz, f_max_Hz] (0.01 Hz spacing).
     n_frequencies: 9901
+
+engine:
+  # Thesis chapter 2 (sections 2.2-2.4).  Geometry (bore, rod, displacement, compression ratio)
+  # is read from Table 2.1, transcribed with units and source in data/engine/table_2_1.csv.
+  table: data/engine/table_2_1.csv
+  # Section 2.3.1: "The engine runs at steady speed of 1500 RPM".
+  speed_rpm: 1500.0
+  manifold:
+    # Table 2.1: intake 0.55 bar / 300 K, exhaust 0.85 bar / 800 K, wall 400 K.
+    p_im_Pa: 55000.0
+    T_im_K: 300.0
+    p_em_Pa: 85000.0
+    T_em_K: 800.0
+    T_wall_K: 400.0
+  gas:
+    # Section 2.2.1: ideal gas with constant R and gamma (the thesis gives neither).
+    # Chosen: R of air; gamma = 1.35, between fresh air at 300 K (1.40) and residual near
+    # 900 K (1.33), the mean over the gas-exchange temperatures of the Cantera reference.
+    R_J_per_kgK: 287.0
+    gamma: 1.35
+  woschni:
+    # (2.9) h = alpha L^-0.2 p^0.8 T^-0.55 w^0.8.  alpha: thesis value 2.00 (sec. 2.3.1); the
+    # pipeline re-fits it (engine_calibration) and the later stages use the fitted value.
+    alpha: 2.0
+    # Chosen: characteristic velocity w = 6.18 x mean piston speed, Woschni's gas-exchange
+    # coefficient (Woschni 1967; Heywood, Internal Combustion Engine Fundamentals, eq. 12.19).
+    velocity_coefficient: 6.18
+    # Chosen: p in kPa in (2.9), the unit of Woschni's correlation (Heywood eq. 12.19); with
+    # alpha = 2 this gives h of order 30-300 W/(m^2 K) during gas exchange.
+    pressure_unit_Pa: 1000.0
+  flow:
+    # (2.10)-(2.11): thesis C_d = 0.85 (sec. 2.3.1); re-fitted by engine_calibration.
+    Cd: 0.85
+    # Chosen: Phi of (2.12) is continued linearly to 0 above this pressure ratio; removes the
+    # infinite slope at r_p -> 1 (non-Lipschitz ODE at zero pressure difference).  Changes the
+    # flow by < 0.1 % of the choked flow.
+    linear_pressure_ratio: 0.995
+  initial:
+    # Section 2.4.1: simulations start from the same state at -200 CAD; the state is not given.
+    theta_cad: -200.0
+    # Chosen: late expansion of a stoichiometric SI part-load cycle: 2.0 bar, 1100 K give a
+    # trapped mass (0.345 g) equal to fresh charge plus residual of the nominal cycle
+    # (0.31 g) within 10 %, and a residual near 690 K at IVO.
+    p_Pa: 200000.0
+    T_K: 1100.0
+  # Chosen: 720 CAD window (-200 .. 520 CAD), one full cycle; after IVC the cylinder is closed.
+  theta_end_cad: 520.0
+  # Size: output grid spacing [CAD] (valve events are always on the grid).
+  output_step_cad: 1.0
+  twozone:
+    # eta of (2.24) for the valve-timing studies: the thesis's optical-engine value (sec. 2.3.2,
+    # "best tuned eta of 8").  The imaging strand re-estimates it.
+    eta: 8.0
+    # Chosen: the transfer (2.24) is scaled by m2/(m2 + floor), floor = 1e-6 x initial mass, so
+    # the unmixed zone empties smoothly (DESIGN.md); no effect while m2 >> floor.
+    unmixed_mass_floor_rel: 1.0e-6
+    # Chosen: exhaust back-flow joins the unmixed (residual) zone; (2.15) as printed puts it in
+    # the mixed zone, which would create a mixed zone before IVO, contrary to sec. 2.3.1.
+    ev_inflow_zone: unmixed
+  valves:
+    # Timing from sec. 2.3.1: EVO -168, EVC -20, IVO 32, IVC 180 CAD (0 = TDC of the intake
+    # stroke); open_cad/close_cad are where the lift leaves/returns to zero.  Diameters from
+    # Table 2.1.  Chosen (the thesis gives no lift curve): 8 mm plateau (L/D = 0.24, below the
+    # 0.25 where the curtain stops limiting) and 30 CAD raised-cosine ramps (3.3 ms at
+    # 1500 rpm, the transition time of electrohydraulic camless actuators, ch. 3-4).  The
+    # engine_sensitivity stage reports how the conclusions depend on both.
+    intake_1: {open_cad: 32.0, close_cad: 180.0, max_lift_mm: 8.0, ramp_cad: 30.0, diameter_mm: 34.0}
+    intake_2: {open_cad: 32.0, close_cad: 180.0, max_lift_mm: 8.0, ramp_cad: 30.0, diameter_mm: 34.0}
+    exhaust_1: {open_cad: -168.0, close_cad: -20.0, max_lift_mm: 8.0, ramp_cad: 30.0, diameter_mm: 30.0}
+    exhaust_2: {open_cad: -168.0, close_cad: -20.0, max_lift_mm: 8.0, ramp_cad: 30.0, diameter_mm: 30.0}
+  solver:
+    # Dormand-Prince 5(4) tolerances; mixing degree converged to < 1e-6 relative (tests).
+    rtol: 1.0e-8
+    atol_rel: 1.0e-10
+    h_max_cad: 5.0
+  reference:
+    # The Cantera stand-in for GT-Power (sec. 2.3.1) runs with the thesis's C_d and alpha, so
+    # that the calibration can be judged by whether it recovers them.
+    Cd: 0.85
+    alpha: 2.0
+    rtol: 1.0e-9
+    atol: 1.0e-14
+  calibration:
+    # Chosen: fit over the gas exchange (-200 .. 200 CAD), where the two-zone model is used;
+    # compression of cold charge with one constant gamma would bias alpha.
+    window_cad: [-200.0, 200.0]
+    # Start of the least-squares search, away from the answer.
+    initial_Cd: 0.6
+    initial_alpha: 1.0
+  eta_sweep:
+    # Fig. 2.6: zonal temperatures for several mixing degrees; the table feeds the imaging
+    # strand's eta calibration.
+    etas: [0.0, 2.0, 4.0, 8.0, 12.0, 16.0, 24.0, 32.0]
+  studies:
+    # Sec. 2.4.1 / Fig. 2.12: both intake valves shifted by +-10 CAD.
+    intake_timing:
+      cases:
+        advance: {valves: [intake_1, intake_2], open_shift_cad: -10.0, close_shift_cad: -10.0}
+        nominal: {valves: [], open_shift_cad: 0.0, close_shift_cad: 0.0}
+        retard: {valves: [intake_1, intake_2], open_shift_cad: 10.0, close_shift_cad: 10.0}
+    # Sec. 2.4.2 / Fig. 2.13: both exhaust valves shifted by +-10 CAD.
+    exhaust_timing:
+      cases:
+        advance: {valves: [exhaust_1, exhaust_2], open_shift_cad: -10.0, close_shift_cad: -10.0}
+        nominal: {valves: [], open_shift_cad: 0.0, close_shift_cad: 0.0}
+        retard: {valves: [exhaust_1, exhaust_2], open_shift_cad: 10.0, close_shift_cad: 10.0}
+    # Sec. 2.4.3 / Fig. 2.14: one intake valve keeps the nominal timing, the other differs.
+    # Chosen (Fig. 2.14a is not given numerically): intake_2 opens 20 CAD later, closes at IVC.
+    intake_sync:
+      cases:
+        synchronous: {valves: [], open_shift_cad: 0.0, close_shift_cad: 0.0}
+        asynchronous: {valves: [intake_2], open_shift_cad: 20.0, close_shift_cad: 0.0}
+  sensitivity:
+    # Lift profiles the thesis does not give: every combination of n_max_lifts evenly spaced
+    # maximum lifts and n_ramps evenly spaced ramp lengths, applied to all four valves.
+    # Chosen ranges: 6..12 mm (L/D 0.18..0.35) and 15..60 CAD (1.7..6.7 ms at 1500 rpm).
+    max_lift_mm_range: [6.0, 12.0]
+    ramp_cad_range: [15.0, 60.0]
+    # Size: grid points per axis (one DAG job per maximum lift).
+    n_max_lifts: 4
+    n_ramps: 4
+
+volterra:
+  # Analytic Volterra model of the actuator, thesis sections 3.2-3.3 (eqs. 3.1-3.47).  The plant
+  # is the `actuator:` section's (Table 3.1, k_st = 100 A/m, x_peq = 2 mm: |H1| peaks at 25 Hz).
+  #
+  # Sharpness k of the tanh switch in the smooth orifice (3.30) [1/m].  Not given in the thesis.
+  # Chosen: 1000 1/m.  tanh's Taylor series converges only for k |x_s| < pi/2, and the spool
+  # swings ~0.71 mm at A = 1.25 mm near resonance, so k must stay below ~2200 1/m; k >= 3000
+  # makes the order-4 series diverge (DESIGN.md).  Within that bound a larger k is closer to
+  # the original orifice (3.26); measured at 1.25 mm, N = 4: median model-vs-(tanh-)simulation
+  # error of Y1 2e-5 (k=300), 4e-4 (1000), 3e-3 (2000); of Y3 1e-2, 1e-1, 4e-1.  1000 is the
+  # largest value that keeps every harmonic up to 4 within ~12 % (median).
+  k_tanh_per_m: 1000.0
+  # Truncation order N of (3.37) and of the Volterra series; the thesis computes "up to the
+  # fourth order" (sec. 3.3.2) and Fig. 3.6 shows harmonics 0..4.
+  order: 4
+  gfrf:
+    # Figs. 3.5b/c: H2 and an H3 slice on [-100, 100] Hz per axis (1 Hz spacing).
+    grid_f_max_Hz: 100.0
+    n_grid: 201
+    # Fig. 3.5c slice: f3 at the resonance (the thesis's peaks are near (25, -25, 25) Hz).
+    h3_f3_Hz: 25.0
+    # Size: random tuples per order n = 1..4 on which the literal Carleman formula (3.47)
+    # checks the fast GFRFs in the run (each order-4 tuple costs ~1 s).
+    n_check_tuples: 2
+  spectra:
+    # Sec. 3.3.2: "omega_k in {1, 2, ..., 100} in Hz" and A = 1.25 mm; Fig. 3.7 adds 0.50 and
+    # 1.75 mm.  At 1.75 mm the tones near resonance leave the valid region (piston below its
+    # seat; pressure excursion beyond the series' radius): they are flagged, not reported.
+    f_min_Hz: 1.0
+    f_max_Hz: 100.0
+    n_frequencies: 100
+    amplitudes_mm: [0.50, 1.25, 1.75]
+    report_amplitude_mm: 1.25
+  sweep:
+    # Simulated orifices: the smooth (3.30) plant the series expands (convergence evidence)
+    # and the original (3.26) the thesis simulated (Figs. 3.1, 3.6).
+    orifices: [tanh, sharp]
+    # Lowest RK4 step rate per orifice (integer steps per period).  Chosen: 20 kHz for the
+    # smooth orifice: 20 steps per period of the lightly damped ~1 kHz hydraulic mode
+    # (|h lambda| ~ 0.31, well inside RK4's stability region); halving the step changes Y1 by
+    # < 1e-7.  80 kHz for the sharp orifice: its kink at x_s = 0 lowers RK4's order at every
+    # crossing, and 20 kHz leaves Y1 up to 7e-6 off LSODA; 80 kHz brings it to ~1e-7
+    # (tests/actuator/test_simulate.py).
+    min_rate_Hz:
+      tanh: 20000.0
+      sharp: 80000.0
+    # Chosen: successive periods agree to 1e-9 relative (the slowest mode decays at 31 1/s, so
+    # the remaining transient is below ~1e-8 of the output even at 100 Hz).
+    steady_tol: 1.0e-9
+    min_periods: 3
+    max_time_s: 30.0
+    # Fig. 3.1 shows harmonics 0..5.
+    n_harmonics: 5

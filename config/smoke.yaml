@@ -2,3 +2,15 @@
 actuator:
   h1:
     n_frequencies: 199
+engine:
+  # Sizes only: a 2 x 2 lift-profile sensitivity grid (the range ends).
+  sensitivity:
+    n_max_lifts: 2
+    n_ramps: 2
+volterra:
+  # Sizes only: coarser GFRF grids, 25 input frequencies, one literal-Carleman check tuple.
+  gfrf:
+    n_grid: 41
+    n_check_tuples: 1
+  spectra:
+    n_frequencies: 25

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from camless.actuator.checks import check_actuator_config
+from camless.config_checks import cross_checks
 from camless.configcheck import ConfigError, load_schema, validate_config
 
 REPO = Path(__file__).resolve().parents[2]
@@ -18,7 +18,7 @@ CONFIG = yaml.safe_load((REPO / "config.yaml").read_text())
 
 def _checks():
     """The cross-field checks the Snakefile runs (see workflow/rules/common.smk)."""
-    return [lambda cfg: check_actuator_config(cfg, REPO)]
+    return cross_checks(REPO)
 
 
 def _set(cfg, dotted, value):

@@ -4,8 +4,8 @@ from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
-from camless.actuator.checks import check_actuator_config
 from camless.codehash import code_sha256
+from camless.config_checks import cross_checks
 from camless.configcheck import ConfigError, load_schema, validate_config
 
 ROOT = Path(workflow.basedir)
@@ -15,14 +15,11 @@ RESULTS = "results"
 ALL_TARGETS = []
 CLAIM_STRANDS = []
 
-# Cross-field checks, one per strand; each yields messages that name the keys involved.
-CONFIG_CHECKS = [
-    lambda cfg: check_actuator_config(cfg, ROOT),
-]
-
+# Schema, then every strand's cross-field checks (camless.config_checks); each message names
+# the keys involved and what is allowed.  Nothing runs if any of them fails.
 try:
     validate_config(
-        config, load_schema(ROOT / "workflow/schemas/config.schema.yaml"), CONFIG_CHECKS
+        config, load_schema(ROOT / "workflow/schemas/config.schema.yaml"), cross_checks(ROOT)
     )
 except ConfigError as exc:
     raise WorkflowError(str(exc)) from None

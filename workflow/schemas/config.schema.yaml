@@ -5,7 +5,11 @@ description: >
   allowed, so that a typo stops the run before any job.
 type: object
 additionalProperties: false
-required: [actuator]
+required: [actuator, engine, volterra]
 properties:
   actuator:
     $ref: actuator.schema.yaml
+  engine:
+    $ref: engine.schema.yaml
+  volterra:
+    $ref: volterra.schema.yaml

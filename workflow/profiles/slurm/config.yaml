@@ -28,3 +28,12 @@ set-resources:
   claims:
     runtime: 5
     mem_mb: 500
+  # Volterra strand: the literal Carleman check (780 x 780 solves) and the numba sine sweeps
+  # (2 threads); every other volterra rule fits the defaults.
+  volterra_gfrf:
+    runtime: 10
+    mem_mb: 2000
+  volterra_sweep:
+    runtime: 10
+    mem_mb: 1000
+    cpus_per_task: 2

@@ -1,0 +1,188 @@
+# Actuator strand, analytic Volterra model (thesis sections 3.2-3.3): Taylor/Carleman expansion
+# -> GFRFs (3.44)-(3.47) -> harmonic spectra (3.10)-(3.11), checked against a steady-state sine
+# sweep of the nonlinear model (3.31)-(3.33) -> Figs. 3.1, 3.5-3.8, error table, claims.
+# Operating point and Table 3.1 come from the `actuator:` section, settings from `volterra:`.
+
+from camless.volterra.checks import amplitude_label
+
+VOL = config["volterra"]
+VOL_AMPS = [amplitude_label(a) for a in VOL["spectra"]["amplitudes_mm"]]
+VOL_REPORT_AMP = amplitude_label(VOL["spectra"]["report_amplitude_mm"])
+VOL_ORIFICES = VOL["sweep"]["orifices"]
+# the orifice the Volterra model is compared with: the smooth one it expands, if simulated
+VOL_SIM = "tanh" if "tanh" in VOL_ORIFICES else VOL_ORIFICES[0]
+VOL_SCIENCE = {"inner_loop": ACT["inner_loop"], "volterra": VOL}
+
+
+wildcard_constraints:
+    orifice="tanh|sharp",
+    amp=r"\d+\.\d\d",
+
+
+VOL_SWEEP = f"{RESULTS}/actuator/sweep/{{orifice}}_A{{amp}}mm.h5"
+
+
+rule volterra_gfrf:
+    message:
+        "Volterra: Taylor coefficients (3.37) and GFRFs H1, H2, H3 (3.44)-(3.47), N = {VOL[order]}"
+    input:
+        table=ACT["table"],
+    output:
+        f"{RESULTS}/actuator/volterra_gfrf.h5",
+    params:
+        science=VOL_SCIENCE,
+        code=code_hash("volterra_gfrf.py"),
+    log:
+        log_path("actuator", "volterra_gfrf"),
+    benchmark:
+        bench_path("actuator", "volterra_gfrf")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/volterra_gfrf.py"
+
+
+rule volterra_spectra:
+    message:
+        "Volterra: harmonic output spectra (3.10)-(3.11) for A = {VOL[spectra][amplitudes_mm]} mm"
+    input:
+        table=ACT["table"],
+    output:
+        f"{RESULTS}/actuator/volterra_spectra.h5",
+    params:
+        science=VOL_SCIENCE,
+        code=code_hash("volterra_spectra.py"),
+    log:
+        log_path("actuator", "volterra_spectra"),
+    benchmark:
+        bench_path("actuator", "volterra_spectra")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/volterra_spectra.py"
+
+
+rule volterra_sweep:
+    message:
+        "Volterra: steady-state sine sweep, {wildcards.orifice} orifice, A = {wildcards.amp} mm"
+    input:
+        table=ACT["table"],
+    output:
+        VOL_SWEEP,
+    params:
+        science=lambda wc: {**VOL_SCIENCE, "orifice": wc.orifice, "amplitude_mm": float(wc.amp)},
+        code=code_hash("volterra_sweep.py"),
+    log:
+        log_path("actuator", "volterra_sweep_{orifice}_A{amp}mm"),
+    benchmark:
+        bench_path("actuator", "volterra_sweep_{orifice}_A{amp}mm")
+    threads: 2
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/volterra_sweep.py"
+
+
+rule volterra_errors:
+    message:
+        "Volterra: model-vs-simulation error per harmonic and order at A = {VOL_REPORT_AMP} mm"
+    input:
+        spectra=rules.volterra_spectra.output[0],
+        sweeps=[VOL_SWEEP.format(orifice=o, amp=VOL_REPORT_AMP) for o in VOL_ORIFICES],
+    output:
+        h5=f"{RESULTS}/actuator/volterra_errors.h5",
+        csv=report(
+            f"{RESULTS}/actuator/volterra_errors.csv",
+            caption="../report/volterra_errors.rst",
+            category="Chapter 3: actuator",
+            subcategory="Analytic spectra",
+        ),
+    params:
+        science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
+                 "orifices": VOL_ORIFICES},
+        code=code_hash("volterra_errors.py"),
+    log:
+        log_path("actuator", "volterra_errors"),
+    benchmark:
+        bench_path("actuator", "volterra_errors")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/volterra_errors.py"
+
+
+_VOL_FIG_INPUTS = {
+    "3.1": {"sweep": VOL_SWEEP.format(orifice="sharp" if "sharp" in VOL_ORIFICES else VOL_SIM,
+                                      amp=VOL_REPORT_AMP)},
+    "3.5": {"gfrf": rules.volterra_gfrf.output[0]},
+    "3.6": {"spectra": rules.volterra_spectra.output[0],
+            "sweeps": [VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS],
+            **({"sharp": VOL_SWEEP.format(orifice="sharp", amp=VOL_REPORT_AMP)}
+               if "sharp" in VOL_ORIFICES and VOL_SIM != "sharp" else {})},
+    "3.7": {"spectra": rules.volterra_spectra.output[0],
+            "sweeps": [VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS]},
+    "3.8": {"table": ACT["table"],
+            "sweeps": [VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS]},
+}
+_VOL_FIG_NAMES = {"3.1": "fig_3_1_output_dft", "3.5": "fig_3_5_gfrfs",
+                  "3.6": "fig_3_6_spectra", "3.7": "fig_3_7_fundamental",
+                  "3.8": "fig_3_8_orifice"}
+_VOL_FIG_SUB = {"3.1": "Analytic spectra", "3.5": "Analytic GFRFs", "3.6": "Analytic spectra",
+                "3.7": "Analytic spectra", "3.8": "Orifice"}
+
+for _fig, _name in _VOL_FIG_NAMES.items():
+
+    rule:
+        name:
+            f"plot_volterra_{_fig.replace('.', '_')}"
+        message:
+            f"Volterra: Fig. {_fig}"
+        input:
+            **_VOL_FIG_INPUTS[_fig],
+        output:
+            report(
+                f"{RESULTS}/actuator/{_name}.png",
+                caption=f"../report/fig_{_fig.replace('.', '_')}.rst",
+                category="Chapter 3: actuator",
+                subcategory=_VOL_FIG_SUB[_fig],
+            ),
+        params:
+            figure=_fig,
+            science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
+                     "inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]},
+            code=code_hash("plot_volterra.py"),
+        log:
+            log_path("actuator", f"plot_volterra_{_fig.replace('.', '_')}"),
+        benchmark:
+            bench_path("actuator", f"plot_volterra_{_fig.replace('.', '_')}")
+        conda:
+            "../envs/camless.yaml"
+        script:
+            "../scripts/plot_volterra.py"
+
+
+rule claims_volterra:
+    message:
+        "Volterra: thesis claims of sec. 3.3.2 from the artifacts"
+    input:
+        gfrf=rules.volterra_gfrf.output[0],
+        spectra=rules.volterra_spectra.output[0],
+        sweeps=[VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS],
+    output:
+        f"{RESULTS}/volterra/claims.h5",
+    params:
+        science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]},
+        code=code_hash("claims_volterra.py"),
+    log:
+        log_path("volterra", "claims"),
+    benchmark:
+        bench_path("volterra", "claims")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/claims_volterra.py"
+
+
+ALL_TARGETS.extend(f"{RESULTS}/actuator/{n}.png" for n in _VOL_FIG_NAMES.values())
+ALL_TARGETS.extend(rules.volterra_errors.output)
+CLAIM_STRANDS.append("volterra")

@@ -1,0 +1,59 @@
+"""Claims of the analytic Volterra model (sec. 3.3.2) from the artifacts -> volterra/claims.h5."""
+
+import numpy as np
+
+from camless.artifacts import Data, read_artifact, write_artifact
+from camless.runlog import stage_log
+from camless.volterra.claims import (
+    fundamental_amplitude_claims,
+    h2_peak_claims,
+    harmonic_peak_claims,
+)
+
+with stage_log(snakemake.log[0], snakemake.rule) as log:
+    science = dict(snakemake.params.science)
+    g = read_artifact(snakemake.input.gfrf, stage="volterra_gfrf",
+                      require=["f", "H1", "grid_f", "H2"])
+    spec = read_artifact(snakemake.input.spectra, stage="volterra_spectra",
+                         require=["f", "amplitude", "Y", "converges"])
+    sims = [read_artifact(p, stage="volterra_sweep", require=["f", "Y", "valid", "amplitude"])
+            for p in snakemake.input.sweeps]
+    values = dict(h2_peak_claims(g["grid_f"], g["grid_f"], g["H2"]))
+    k = int(np.argmin(np.abs(spec["amplitude"] - science["report_amplitude_mm"] * 1e-3)))
+    values.update(harmonic_peak_claims(spec["f"], spec["Y"][k], spec["converges"][k]))
+    f_res = float(g["f"][int(np.argmax(np.abs(g["H1"])))])
+    amps = np.array([float(s["amplitude"]) for s in sims])
+    v_sim, used_sim, norm_sim = fundamental_amplitude_claims(
+        spec["f"], amps, np.stack([s["Y"] for s in sims]), np.stack([s["valid"] for s in sims]),
+        f_res)
+    v_mod, used_mod, norm_mod = fundamental_amplitude_claims(
+        spec["f"], spec["amplitude"], spec["Y"], spec["converges"], f_res)
+    values["fundamental_falls_with_amplitude_sim"] = v_sim
+    values["fundamental_falls_with_amplitude_model"] = v_mod
+    for name, norm, used in (("simulation", norm_sim, used_sim), ("model", norm_mod, used_mod)):
+        log.info("|Y1|/A at %.2f Hz (%s): %s; amplitudes compared: %s", f_res, name,
+                 np.array2string(norm, precision=4), np.array2string(amps[used] * 1e3))
+        if not used.all():
+            log.warning("%s: amplitude(s) %s mm excluded from the Fig. 3.7 claim: resonance tone "
+                        "invalid (plant left its valid region / series not convergent)", name,
+                        np.array2string(amps[~used] * 1e3))
+    for name, value in values.items():
+        log.info("%s = %.6g", name, value)
+    write_artifact(
+        snakemake.output[0], stage=snakemake.rule,
+        params={"science": science,
+                "inputs": {"gfrf": g.attrs["params_sha256"],
+                           "spectra": spec.attrs["params_sha256"],
+                           "sweeps": [s.attrs["params_sha256"] for s in sims]}},
+        code_sha256=snakemake.params.code,
+        data={
+            "claim": Data(list(values), "", "claim ids (data/volterra/thesis_claims.csv)"),
+            "value": Data([values[c] for c in values], "", "reproduced values (units in "
+                          "data/volterra/thesis_claims.csv)"),
+            "fig_3_7/f_resonance": Data(f_res, "Hz", "grid argmax of |H1|"),
+            "fig_3_7/normalized_sim": Data(norm_sim, "1", "|Y1|/A at resonance, simulation"),
+            "fig_3_7/normalized_model": Data(norm_mod, "1", "|Y1|/A at resonance, model"),
+            "fig_3_7/used_sim": Data(used_sim, "", "amplitudes compared (simulation)"),
+            "fig_3_7/used_model": Data(used_mod, "", "amplitudes compared (model)"),
+        },
+    )
