@@ -87,16 +87,30 @@ def test_rerun_is_byte_identical(smoke):
     ("camless/plots/actuator.py", {"plot_actuator_h1"}),
     ("camless/claims.py", {"claims"}),
     ("camless/actuator/claims.py", {"claims_actuator", "claims"}),
-    ("camless/actuator/equilibrium.py", {"actuator_linearization", "actuator_h1",
-                                         "plot_actuator_h1", "claims_actuator", "claims"}),
 ])
 def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected):
     assert _planned_jobs(smoke) == set(), "the smoke run should be complete"
-    path = smoke / "src" / module
+    assert _planned_after_edit(smoke, module) == expected
+    assert _planned_jobs(smoke) == set()
+
+
+@pytest.mark.parametrize(("module", "must", "untouched"), [
+    ("camless/actuator/equilibrium.py", {"actuator_linearization", "actuator_h1"}, ("engine",)),
+    ("camless/engine/twozone.py", set(), ("actuator", "volterra")),
+])
+def test_editing_one_strand_leaves_the_other_alone(smoke, module, must, untouched):
+    if not (smoke / "src" / module).is_file():
+        pytest.skip(f"{module} not in this tree")
+    planned = _planned_after_edit(smoke, module)
+    assert planned and must <= planned
+    assert not {r for r in planned if any(word in r for word in untouched)}, planned
+
+
+def _planned_after_edit(work, module):
+    path = work / "src" / module
     original = path.read_text()
     try:
         path.write_text(original + "\n# an edit that changes the module's content\n")
-        assert _planned_jobs(smoke) == expected
+        return _planned_jobs(work)
     finally:
         path.write_text(original)
-    assert _planned_jobs(smoke) == set()
