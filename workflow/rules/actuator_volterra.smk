@@ -11,7 +11,18 @@ VOL_REPORT_AMP = amplitude_label(VOL["spectra"]["report_amplitude_mm"])
 VOL_ORIFICES = VOL["sweep"]["orifices"]
 # the orifice the Volterra model is compared with: the smooth one it expands, if simulated
 VOL_SIM = "tanh" if "tanh" in VOL_ORIFICES else VOL_ORIFICES[0]
-VOL_SCIENCE = {"inner_loop": ACT["inner_loop"], "volterra": VOL}
+
+
+def vol_science(*keys, spectra_keys=None):
+    """The settings a volterra stage depends on (and nothing else, so that changing one setting
+    reruns only the stages that read it): the operating point plus ``volterra.<keys>``."""
+    vol = {k: VOL[k] for k in keys}
+    if spectra_keys is not None:
+        vol["spectra"] = {k: VOL["spectra"][k] for k in spectra_keys}
+    return {"inner_loop": ACT["inner_loop"], "volterra": vol}
+
+
+VOL_GRID_KEYS = ("f_min_Hz", "f_max_Hz", "n_frequencies")
 
 
 wildcard_constraints:
@@ -30,7 +41,7 @@ rule volterra_gfrf:
     output:
         f"{RESULTS}/actuator/volterra_gfrf.h5",
     params:
-        science=VOL_SCIENCE,
+        science=vol_science("k_tanh_per_m", "order", "gfrf", spectra_keys=VOL_GRID_KEYS),
         code=code_hash("volterra_gfrf.py"),
     log:
         log_path("actuator", "volterra_gfrf"),
@@ -50,7 +61,7 @@ rule volterra_spectra:
     output:
         f"{RESULTS}/actuator/volterra_spectra.h5",
     params:
-        science=VOL_SCIENCE,
+        science=vol_science("k_tanh_per_m", "order", "spectra"),
         code=code_hash("volterra_spectra.py"),
     log:
         log_path("actuator", "volterra_spectra"),
@@ -70,7 +81,11 @@ rule volterra_sweep:
     output:
         VOL_SWEEP,
     params:
-        science=lambda wc: {**VOL_SCIENCE, "orifice": wc.orifice, "amplitude_mm": float(wc.amp)},
+        science=lambda wc: {
+            **vol_science("k_tanh_per_m", "sweep", spectra_keys=VOL_GRID_KEYS),
+            "orifice": wc.orifice,
+            "amplitude_mm": float(wc.amp),
+        },
         code=code_hash("volterra_sweep.py"),
     log:
         log_path("actuator", "volterra_sweep_{orifice}_A{amp}mm"),
