@@ -12,17 +12,9 @@ VOL_ORIFICES = VOL["sweep"]["orifices"]
 # the orifice the Volterra model is compared with: the smooth one it expands, if simulated
 VOL_SIM = "tanh" if "tanh" in VOL_ORIFICES else VOL_ORIFICES[0]
 
-
-def vol_science(*keys, spectra_keys=None):
-    """The settings a volterra stage depends on (and nothing else, so that changing one setting
-    reruns only the stages that read it): the operating point plus ``volterra.<keys>``."""
-    vol = {k: VOL[k] for k in keys}
-    if spectra_keys is not None:
-        vol["spectra"] = {k: VOL["spectra"][k] for k in spectra_keys}
-    return {"inner_loop": ACT["inner_loop"], "volterra": vol}
-
-
-VOL_GRID_KEYS = ("f_min_Hz", "f_max_Hz", "n_frequencies")
+# Each stage's params hold only the settings its script reads, so that changing one setting
+# reruns only the stages that depend on it.
+VOL_GRID = pick(VOL["spectra"], "f_min_Hz", "f_max_Hz", "n_frequencies")
 
 
 wildcard_constraints:
@@ -41,7 +33,10 @@ rule volterra_gfrf:
     output:
         f"{RESULTS}/actuator/volterra_gfrf.h5",
     params:
-        science=vol_science("k_tanh_per_m", "order", "gfrf", spectra_keys=VOL_GRID_KEYS),
+        science={
+            "inner_loop": ACT["inner_loop"],
+            "volterra": {**pick(VOL, "k_tanh_per_m", "order", "gfrf"), "spectra": VOL_GRID},
+        },
         code=code_hash("volterra_gfrf.py"),
     log:
         log_path("actuator", "volterra_gfrf"),
@@ -61,7 +56,10 @@ rule volterra_spectra:
     output:
         f"{RESULTS}/actuator/volterra_spectra.h5",
     params:
-        science=vol_science("k_tanh_per_m", "order", "spectra"),
+        science={
+            "inner_loop": ACT["inner_loop"],
+            "volterra": pick(VOL, "k_tanh_per_m", "order", "spectra"),
+        },
         code=code_hash("volterra_spectra.py"),
     log:
         log_path("actuator", "volterra_spectra"),
@@ -82,7 +80,8 @@ rule volterra_sweep:
         VOL_SWEEP,
     params:
         science=lambda wc: {
-            **vol_science("k_tanh_per_m", "sweep", spectra_keys=VOL_GRID_KEYS),
+            "inner_loop": ACT["inner_loop"],
+            "volterra": {**pick(VOL, "k_tanh_per_m", "sweep"), "spectra": VOL_GRID},
             "orifice": wc.orifice,
             "amplitude_mm": float(wc.amp),
         },

@@ -30,6 +30,11 @@ def code_hash(script):
     return code_sha256(ROOT / "workflow/scripts" / script, ROOT / "src")
 
 
+def pick(mapping, *keys):
+    """The sub-mapping of ``keys``: a rule's params should hold only what its script reads."""
+    return {key: mapping[key] for key in keys}
+
+
 def log_path(strand, name):
     return f"{RESULTS}/logs/{strand}/{name}.log"
 
