@@ -2,17 +2,13 @@
 
 from __future__ import annotations
 
-import csv
 import math
 import os
 from dataclasses import asdict, dataclass, fields
-from pathlib import Path
+
+from camless.tables import TableError, read_parameter_table
 
 __all__ = ["ActuatorParams", "InnerLoop", "TableError", "load_table_3_1"]
-
-
-class TableError(ValueError):
-    """A parameter table is missing, malformed or physically invalid."""
 
 
 @dataclass(frozen=True)
@@ -127,35 +123,7 @@ def load_table_3_1(path: str | os.PathLike) -> ActuatorParams:
     TableError
         Naming the file and the offending row or symbol.
     """
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise TableError(f"{path}: cannot read actuator table ({exc})") from exc
-    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.startswith("#")]
-    reader = csv.DictReader(lines)
-    needed = {"symbol", "value", "unit"}
-    if reader.fieldnames is None or not needed <= set(reader.fieldnames):
-        raise TableError(f"{path}: header must contain {sorted(needed)}, got {reader.fieldnames}")
-    values: dict[str, float] = {}
-    for lineno, row in enumerate(reader, start=2):
-        sym = (row["symbol"] or "").strip()
-        if sym not in TABLE_3_1_UNITS:
-            raise TableError(f"{path}: row {lineno}: unknown symbol {sym!r}")
-        if sym in values:
-            raise TableError(f"{path}: row {lineno}: symbol {sym!r} appears twice")
-        unit = (row["unit"] or "").strip()
-        if unit != TABLE_3_1_UNITS[sym]:
-            raise TableError(f"{path}: row {lineno}: {sym} has unit {unit!r}, "
-                             f"expected {TABLE_3_1_UNITS[sym]!r}")
-        try:
-            values[sym] = float(row["value"])
-        except (TypeError, ValueError):
-            raise TableError(f"{path}: row {lineno}: value of {sym} is not a number: "
-                             f"{row['value']!r}") from None
-    missing = sorted(set(TABLE_3_1_UNITS) - set(values))
-    if missing:
-        raise TableError(f"{path}: missing symbol(s) {', '.join(missing)}")
+    values = read_parameter_table(path, TABLE_3_1_UNITS, what="actuator table (Table 3.1)")
     try:
         return ActuatorParams(**values)
     except TableError as exc:

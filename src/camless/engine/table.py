@@ -2,41 +2,34 @@
 
 from __future__ import annotations
 
-import csv
 import os
-from pathlib import Path
 
-__all__ = ["REQUIRED_SYMBOLS", "TableError", "load_table_2_1"]
+from camless.tables import TableError, read_parameter_table
 
+__all__ = ["REQUIRED_SYMBOLS", "TABLE_2_1_SI_UNITS", "TableError", "load_table_2_1"]
+
+#: SI unit (column ``si_unit``) of every symbol the table may hold: Table 2.1 itself and the
+#: quantities section 2.3.1 states in its text
+TABLE_2_1_SI_UNITS: dict[str, str] = {
+    "D_iv": "m", "D_ev": "m", "B": "m", "l": "m", "d_win": "m", "p_im": "Pa", "p_em": "Pa",
+    "T_im": "K", "T_em": "K", "T_wall": "K", "N": "rpm", "r_c": "1", "V_d": "m^3",
+    "EVO": "CAD", "EVC": "CAD", "IVO": "CAD", "IVC": "CAD", "C_d": "1", "alpha": "1",
+}
+
+#: symbols the cylinder model reads
 REQUIRED_SYMBOLS = ("D_iv", "D_ev", "B", "l", "p_im", "p_em", "T_im", "T_em", "T_wall", "N",
                     "r_c", "V_d")
 
 
-class TableError(ValueError):
-    """A parameter table is missing or malformed."""
-
-
 def load_table_2_1(path: str | os.PathLike) -> dict[str, float]:
-    """Read Table 2.1 as ``{symbol: SI value}`` (column ``si_value``).
+    """Read Table 2.1 as ``{symbol: SI value}`` (columns ``si_value`` and ``si_unit``).
 
     Raises
     ------
     TableError
-        If the file cannot be read, a row is malformed or a required symbol is absent.
+        If the file cannot be read, a row is malformed, repeated, unknown or in the wrong unit,
+        or a required symbol is absent; the message names the file.
     """
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise TableError(f"{path}: cannot read Table 2.1 ({exc})") from exc
-    rows = csv.DictReader(line for line in text.splitlines() if not line.startswith("#"))
-    out: dict[str, float] = {}
-    for row in rows:
-        try:
-            out[row["symbol"]] = float(row["si_value"])
-        except (KeyError, TypeError, ValueError) as exc:
-            raise TableError(f"{path}: malformed row {row!r}") from exc
-    missing = sorted(set(REQUIRED_SYMBOLS) - out.keys())
-    if missing:
-        raise TableError(f"{path}: Table 2.1 lacks {missing}")
-    return out
+    return read_parameter_table(path, TABLE_2_1_SI_UNITS, required=REQUIRED_SYMBOLS,
+                                value_column="si_value", unit_column="si_unit",
+                                what="engine table (Table 2.1)")
