@@ -57,9 +57,10 @@ engine:
     # (2.10)-(2.11): thesis C_d = 0.85 (sec. 2.3.1); re-fitted by engine_calibration.
     Cd: 0.85
     # Chosen: Phi of (2.12) is continued linearly to 0 above this pressure ratio; removes the
-    # infinite slope at r_p -> 1 (non-Lipschitz ODE at zero pressure difference).  Changes the
-    # flow by < 0.1 % of the choked flow.
-    linear_pressure_ratio: 0.995
+    # infinite slope at r_p -> 1 (non-Lipschitz ODE at zero pressure difference).  The largest
+    # change of the flow is 0.52 % of the choked flow (at r_p = 0.99998; it scales as
+    # sqrt(1 - r_lin): 3.7 % at 0.995); the mixing degree moves by 0.1 % from 0.995 to 0.9999.
+    linear_pressure_ratio: 0.9999
   initial:
     # Section 2.4.1: simulations start from the same state at -200 CAD; the state is not given.
     theta_cad: -200.0
@@ -109,6 +110,10 @@ engine:
     # Chosen: fit over the gas exchange (-200 .. 200 CAD), where the two-zone model is used;
     # compression of cold charge with one constant gamma would bias alpha.
     window_cad: [-200.0, 200.0]
+    # Chosen: refit over the whole cycle and over the intake opening only; the spread of the
+    # fitted values over windows is the honest uncertainty (the residuals are model error,
+    # not noise, so the Gauss-Newton standard errors understate it).
+    other_windows_cad: [[-200.0, 520.0], [32.0, 180.0]]
     # Start of the least-squares search, away from the answer.
     initial_Cd: 0.6
     initial_alpha: 1.0

@@ -11,6 +11,7 @@ from camless.claims import (
     load_thesis_claims,
     verdict,
     write_csv,
+    write_html,
 )
 
 HEADER = "claim,thesis_ref,statement,thesis_value,unit,tolerance,kind\n"
@@ -39,7 +40,8 @@ def test_verdict(kind, value, reproduced, expected):
 def test_table_requires_every_claim_and_only_known_ones():
     claims = [_claim()]
     rows = build_table(claims, {"f_res": 24.9863})
-    assert rows == [{"claim": "f_res", "thesis_ref": "Fig. 3.5a", "thesis_value": "25",
+    assert rows == [{"claim": "f_res", "statement": "near 25 Hz", "thesis_ref": "Fig. 3.5a",
+                     "thesis_value": "25",
                      "reproduced_value": "24.9863", "unit": "Hz", "tolerance": "2.5",
                      "verdict": "reproduced"}]
     with pytest.raises(ClaimError, match="no reproduced value for claim.*f_res"):
@@ -54,6 +56,9 @@ def test_load_and_write(tmp_path, repo):
     out = write_csv(build_table(claims, {"h1_resonance_frequency": 25.1}), tmp_path / "c.csv")
     assert out.read_text().splitlines()[0] == (
         "claim,thesis_ref,thesis_value,reproduced_value,unit,tolerance,verdict")
+    page = write_html(build_table(claims, {"h1_resonance_frequency": 25.1}),
+                      tmp_path / "c.html").read_text()
+    assert "<th>statement</th>" in page and claims[0].statement.split()[0] in page
 
 
 @pytest.mark.parametrize(("body", "match"), [

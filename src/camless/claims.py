@@ -118,7 +118,8 @@ def _fmt(value: float, kind: str) -> str:
 
 def build_table(thesis: Iterable[ThesisClaim],
                 reproduced: Mapping[str, float]) -> list[dict[str, str]]:
-    """Rows of the claims table (columns :data:`COLUMNS`), one per thesis claim.
+    """Rows of the claims table (columns :data:`COLUMNS`, plus the ``statement`` that the HTML
+    page shows), one per thesis claim.
 
     Raises
     ------
@@ -138,6 +139,7 @@ def build_table(thesis: Iterable[ThesisClaim],
         v = float(reproduced[c.claim])
         rows.append({
             "claim": c.claim,
+            "statement": c.statement,
             "thesis_ref": c.thesis_ref,
             "thesis_value": _fmt(c.thesis_value, c.kind),
             "reproduced_value": _fmt(v, c.kind),
@@ -154,7 +156,8 @@ def write_csv(rows: Iterable[Mapping[str, str]], path: str | os.PathLike) -> Pat
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
     with open(tmp, "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n",
+                                extrasaction="ignore")
         writer.writeheader()
         writer.writerows(rows)
     os.replace(tmp, path)
@@ -167,11 +170,12 @@ _VERDICT_STYLE = {"reproduced": "#d8f0d8", "not reproduced": "#f6d5d5", "not com
 def write_html(rows: Iterable[Mapping[str, str]], path: str | os.PathLike) -> Path:
     """Write the claims table as a self-contained HTML page (for the report), atomically."""
     rows = list(rows)
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in COLUMNS)
+    columns = (*COLUMNS[:1], "statement", *COLUMNS[1:])
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
     body = []
     for r in rows:
         style = _VERDICT_STYLE.get(r["verdict"], "#fff")
-        cells = "".join(f"<td>{html.escape(str(r[c]))}</td>" for c in COLUMNS)
+        cells = "".join(f"<td>{html.escape(str(r.get(c, '')))}</td>" for c in columns)
         body.append(f'<tr style="background:{style}">{cells}</tr>')
     n_ok = sum(r["verdict"] == "reproduced" for r in rows)
     page = (

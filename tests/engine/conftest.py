@@ -33,7 +33,7 @@ def model():
 @pytest.fixture(scope="session")
 def options() -> SolverOptions:
     s = CONFIG["engine"]["solver"]
-    return SolverOptions(rtol=s["rtol"], atol_rel=s["atol_rel"], h_max_cad=s["h_max_cad"])
+    return SolverOptions.from_config(s)
 
 
 @pytest.fixture

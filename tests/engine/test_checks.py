@@ -48,11 +48,18 @@ BAD = [
     ("engine.initial.theta_cad", -150.0, ["engine.valves.exhaust_1", "engine.initial.theta_cad",
                                           "inside the window"]),
     ("engine.calibration.window_cad", [100.0, 50.0], ["engine.calibration.window_cad"]),
+    ("engine.calibration.other_windows_cad", [[-200.0, 600.0]],
+     ["engine.calibration.other_windows_cad[0]", "inside the simulated window"]),
     ("engine.sensitivity.ramp_cad_range", [30.0, 90.0], ["engine.sensitivity.ramp_cad_range",
                                                          "90"]),
     ("engine.sensitivity.n_ramps", 0, ["engine.sensitivity.n_ramps", ">= 1"]),
     ("engine.table", "data/engine/missing.csv", ["engine.table", "does not exist"]),
     ("engine.twozone.ev_inflow_zone", "both", ["engine.twozone.ev_inflow_zone"]),
+    ("engine.manifold.p_im_Pa", 95000.0, ["engine.manifold.p_im_Pa", "p_im = 55000 Pa",
+                                          "Table 2.1"]),
+    ("engine.speed_rpm", 3000.0, ["engine.speed_rpm", "N = 1500 rpm"]),
+    ("engine.valves.exhaust_2.diameter_mm", 32.0, ["engine.valves.exhaust_2.diameter_mm",
+                                                   "D_ev = 30 mm"]),
     ("engine.valves.intake_3", {}, ["engine.valves.intake_3"]),
 ]
 

@@ -72,6 +72,21 @@ def test_orifice_flow_matches_isentropic_nozzle():
         assert v > 0
 
 
+@pytest.mark.parametrize("gamma", [1.3, 1.4])
+@pytest.mark.parametrize("r", [0.5, 0.3, 0.05])
+def test_choked_orifice_flow_is_sonic_throat_flux(gamma, r):
+    """Below the critical ratio the flux is that of a sonic throat, whatever p_down is:
+    T* = 2 T0/(gamma+1), p* = p0 (2/(gamma+1))^(gamma/(gamma-1)), u* = sqrt(gamma R T*)."""
+    R, cd, area = 287.0, 0.85, 5e-4
+    p0, T0 = 2.0e5, 900.0
+    assert r < critical_pressure_ratio(gamma)
+    T_star = 2 * T0 / (gamma + 1)
+    p_star = p0 * (2 / (gamma + 1)) ** (gamma / (gamma - 1))
+    expected = cd * area * p_star / (R * T_star) * math.sqrt(gamma * R * T_star)
+    mdot, _ = orifice_flow(cd, area, p0, T0, r * p0, 500.0, R, gamma, 0.9999)
+    assert mdot == pytest.approx(expected, rel=1e-12)
+
+
 def test_orifice_flow_reversal():
     R, g = 287.0, 1.35
     m_in, _ = orifice_flow(0.85, 1e-4, 1.0e5, 400.0, 0.7e5, 400.0, R, g, 0.995)

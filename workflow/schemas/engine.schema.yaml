@@ -220,7 +220,7 @@ properties:
   calibration:
     type: object
     additionalProperties: false
-    required: [window_cad, initial_Cd, initial_alpha]
+    required: [window_cad, other_windows_cad, initial_Cd, initial_alpha]
     properties:
       window_cad:
         description: crank-angle window [start, end] of the least-squares fit [CAD]
@@ -228,6 +228,15 @@ properties:
         items: {type: number}
         minItems: 2
         maxItems: 2
+      other_windows_cad:
+        description: further fit windows [[start, end], ...] [CAD], refitted to show how C_d and alpha depend on the window
+        type: array
+        items:
+          type: array
+          items: {type: number}
+          minItems: 2
+          maxItems: 2
+        maxItems: 10
       initial_Cd:
         description: initial guess of C_d
         type: number

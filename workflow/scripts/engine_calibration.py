@@ -21,8 +21,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     art = read_artifact(snakemake.input.reference, stage="engine_reference", require=need)
     theta = art["theta_cad"]
     model = model_from_config(science["model"])
-    s = science["model"]["solver"]
-    opts = SolverOptions(rtol=s["rtol"], atol_rel=s["atol_rel"], h_max_cad=s["h_max_cad"])
+    opts = SolverOptions.from_config(science["model"]["solver"])
 
     # cross-method check: with constant properties the reference solves our equations
     same = simulate_single_zone(model.with_(Cd=ref["Cd"], alpha=ref["alpha"]), theta, opts,
@@ -40,6 +39,13 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
              cal.Cd, cal.Cd_std, cal.alpha, cal.alpha_std, ref["Cd"], ref["alpha"],
              cal.n_evaluations)
     log.info("rms relative misfit before %s after %s", cal.rms_rel_initial, cal.rms_rel)
+    fits = [cal]
+    for w in cal_cfg["other_windows_cad"]:
+        fits.append(calibrate_cd_alpha(model, theta, art["variable/p_Pa"], art["variable/T_K"],
+                                       art["variable/m_kg"], window_cad=tuple(w),
+                                       initial_guess=(cal.Cd, cal.alpha), options=opts))
+        log.info("window %s CAD: Cd = %.5f, alpha = %.5f, rms misfit %s", fits[-1].window_cad,
+                 fits[-1].Cd, fits[-1].alpha, fits[-1].rms_rel)
     fitted = simulate_single_zone(model.with_(Cd=cal.Cd, alpha=cal.alpha), theta, opts,
                                   case="calibrated")
     initial = simulate_single_zone(model.with_(Cd=cal.initial_guess[0],
@@ -55,10 +61,17 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         "reference_Cd": Data(ref["Cd"], "1", "Cd used by the Cantera reference"),
         "reference_alpha": Data(ref["alpha"], "1", "alpha used by the Cantera reference"),
         "window_cad": Data(np.array(window), "CAD", "crank-angle window of the fit"),
+        "windows/window_cad": Data(np.array([f.window_cad for f in fits]), "CAD",
+                                   "fit windows (n, 2): the main one, then other_windows_cad"),
+        "windows/Cd": Data(np.array([f.Cd for f in fits]), "1", "Cd fitted on each window"),
+        "windows/alpha": Data(np.array([f.alpha for f in fits]), "1",
+                              "alpha fitted on each window"),
         "valve_names": Data([v.name for v in model.valves], "", "valve names"),
         "lift_mm": Data(lifts, "mm", "valve lift profiles (n_valves, n_theta)"),
     }
     for k in SIGNALS:
+        data[f"windows/rms_rel/{k}"] = Data(np.array([f.rms_rel[k[0]] for f in fits]), "1",
+                                            "rms misfit / rms reference on each window")
         data[f"rms_rel/{k}"] = Data(cal.rms_rel[k[0]], "1", "rms misfit / rms reference, fit")
         data[f"rms_rel_initial/{k}"] = Data(cal.rms_rel_initial[k[0]], "1",
                                             "rms misfit / rms reference, initial guess")

@@ -15,8 +15,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                         require=["Cd", "alpha"])
     cd, alpha = float(cal["Cd"]), float(cal["alpha"])
     model = model_from_config(science["model"]).with_(Cd=cd, alpha=alpha)
-    s = science["model"]["solver"]
-    opts = SolverOptions(rtol=s["rtol"], atol_rel=s["atol_rel"], h_max_cad=s["h_max_cad"])
+    opts = SolverOptions.from_config(science["model"]["solver"])
     etas = np.asarray(science["eta_sweep"]["etas"], dtype=float)
     theta = output_grid(model, science["model"]["output_step_cad"])
     runs = eta_sweep(model, etas, opts, theta)

@@ -24,8 +24,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                         require=["Cd", "alpha"])
     model = model_from_config(science["model"]).with_(Cd=float(cal["Cd"]),
                                                       alpha=float(cal["alpha"]))
-    s = science["model"]["solver"]
-    opts = SolverOptions(rtol=s["rtol"], atol_rel=s["atol_rel"], h_max_cad=s["h_max_cad"])
+    opts = SolverOptions.from_config(science["model"]["solver"])
     eta = float(science["model"]["twozone"]["eta"])
     lift_mm = float(science["max_lift_mm"])
     ramps = np.asarray(science["ramp_cad"], dtype=float)

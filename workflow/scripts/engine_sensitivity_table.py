@@ -15,7 +15,8 @@ FIELDS = ["mixing_degree", "m2_ivo_kg", "T2_ivo_K", "m2_ivc_kg"]
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     batches = [read_artifact(p, stage="engine_sensitivity",
-                             require=["max_lift_mm", "ramp_cad", "case", "feasible"] + FIELDS)
+                             require=["max_lift_mm", "ramp_cad", "case", "feasible",
+                                      "status"] + FIELDS)
                for p in snakemake.input.batches]
     batches.sort(key=lambda a: float(a["max_lift_mm"]))
     lifts = np.array([float(a["max_lift_mm"]) for a in batches])
@@ -27,7 +28,10 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     for i, art in enumerate(batches):
         labels = list(art["case"])
         for j, ramp in enumerate(art["ramp_cad"]):
-            ok = bool(art["feasible"][j]) and all(np.isfinite(art[k][j]).all() for k in FIELDS)
+            feasible = bool(art["feasible"][j])
+            ok = feasible and all(np.isfinite(art[k][j]).all() for k in FIELDS)
+            if feasible and not ok:
+                log.error("lift %g mm, ramp %g CAD: %s", lifts[i], ramp, art["status"][j])
             claims = study_claims(labels, *(art[k][j] if ok else np.ones(len(labels))
                                             for k in FIELDS))
             if holds is None:
@@ -41,11 +45,12 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                 rows.append({"max_lift_mm": lifts[i], "ramp_cad": float(ramp), "claim": c.claim_id,
                              "quantity": c.quantity, "value": c.value if ok else float("nan"),
                              "unit": c.unit, "expected": c.thesis_value,
-                             "holds": (str(c.holds) if ok else "infeasible")})
+                             "holds": (str(c.holds) if ok else
+                                       "solver failed" if feasible else "infeasible")})
     for c_i, name in enumerate(names):
         h = holds[c_i]
-        log.info("%s holds on %d of %d feasible lift profiles", name, int(np.nansum(h)),
-                 int(np.isfinite(h).sum()))
+        log.info("%s holds on %d of %d lift profiles that are feasible and solved", name,
+                 int(np.nansum(h)), int(np.isfinite(h).sum()))
     with open(snakemake.output.csv, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
@@ -60,9 +65,11 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
             "max_lift_mm": Data(lifts, "mm", "maximum lifts (rows)"),
             "ramp_cad": Data(ramps, "CAD", "ramp lengths (columns)"),
             "claim": Data(names, "", "sec. 2.4 conclusions"),
-            "holds": Data(holds, "1", "1 holds, 0 fails, nan infeasible (claim, lift, ramp)"),
+            "holds": Data(holds, "1", "1 holds, 0 fails, nan infeasible or unsolved "
+                          "(claim, lift, ramp)"),
             "value": Data(values, "", "claim value (units in the CSV) (claim, lift, ramp)"),
             "fraction_holding": Data(np.nanmean(holds, axis=(1, 2)), "1",
-                                     "fraction of feasible profiles where each claim holds"),
+                                     "fraction of feasible, solved profiles where each claim "
+                                     "holds"),
         },
     )

@@ -30,8 +30,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                         require=["Cd", "alpha"])
     model = model_from_config(science["model"]).with_(Cd=float(cal["Cd"]),
                                                       alpha=float(cal["alpha"]))
-    s = science["model"]["solver"]
-    opts = SolverOptions(rtol=s["rtol"], atol_rel=s["atol_rel"], h_max_cad=s["h_max_cad"])
+    opts = SolverOptions.from_config(science["model"]["solver"])
     eta = float(science["model"]["twozone"]["eta"])
     cases = studies_from_config({study: {"cases": science["cases"]}})[study]
     theta = common_grid(model, cases, science["model"]["output_step_cad"])

@@ -28,7 +28,10 @@ class CalibrationResult:
     Cd, alpha : float
         Fitted discharge coefficient and Woschni scale factor.
     Cd_std, alpha_std : float
-        Standard errors from the Gauss-Newton covariance at the optimum.
+        Standard errors from the Gauss-Newton covariance at the optimum.  They assume
+        independent residuals; against a reference the residuals are model error, smooth and
+        correlated, so these understate the uncertainty -- refitting on other windows gives
+        the honest spread.
     initial_guess : tuple of float
         (Cd, alpha) the search started from.
     rms_rel : dict of str to float

@@ -64,16 +64,39 @@ def _shifted(v: Mapping[str, Any], case: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
+def _table_messages(eng: Mapping[str, Any], table: Mapping[str, float],
+                    path: Path) -> Iterator[str]:
+    """The operating point and valve diameters in config must be those of Table 2.1."""
+    pairs = [("engine.speed_rpm", eng["speed_rpm"], "N", 1.0, "rpm"),
+             ("engine.manifold.p_im_Pa", eng["manifold"]["p_im_Pa"], "p_im", 1.0, "Pa"),
+             ("engine.manifold.p_em_Pa", eng["manifold"]["p_em_Pa"], "p_em", 1.0, "Pa"),
+             ("engine.manifold.T_im_K", eng["manifold"]["T_im_K"], "T_im", 1.0, "K"),
+             ("engine.manifold.T_em_K", eng["manifold"]["T_em_K"], "T_em", 1.0, "K"),
+             ("engine.manifold.T_wall_K", eng["manifold"]["T_wall_K"], "T_wall", 1.0, "K")]
+    pairs += [(f"engine.valves.{n}.diameter_mm", eng["valves"][n].get("diameter_mm"),
+               "D_iv" if n.startswith("intake") else "D_ev", 1e3, "mm") for n in VALVE_NAMES]
+    for key, value, symbol, scale, unit in pairs:
+        try:
+            ours = float(value)
+        except (TypeError, ValueError):
+            continue  # reported by the schema or the valve checks
+        theirs = table[symbol] * scale
+        if abs(ours - theirs) > 1e-9 * max(abs(theirs), 1.0):
+            yield (f"key '{key}': {ours:g} {unit} differs from {symbol} = {theirs:g} {unit} of "
+                   f"Table 2.1 in {str(path)!r}; allowed: the table's value (edit both together)")
+
+
 def check_engine_config(config: Mapping[str, Any], root: str | Path = ".") -> Iterator[str]:
     """Messages for engine settings that are individually valid but jointly infeasible.
 
-    - ``engine.table`` must exist and be a valid Table 2.1;
+    - ``engine.table`` must exist and be a valid Table 2.1, and the speed, manifold and wall
+      conditions and the valve diameters must equal the table's;
     - every valve: ``open_cad < close_cad`` (IVO before IVC, EVO before EVC), both ramps fit in
       the opening, positive lift, ramp and diameter -- also after each study case's shift and
       for every lift profile of the sensitivity grid;
     - the first intake opening precedes the last intake closing, likewise for the exhaust;
     - pressures and temperatures physical; the simulated window contains every valve event;
-    - the calibration window lies inside the simulated window.
+    - every calibration window lies inside the simulated window.
     """
     eng = config["engine"]
     table = Path(root) / eng["table"]
@@ -81,7 +104,7 @@ def check_engine_config(config: Mapping[str, Any], root: str | Path = ".") -> It
         yield f"key 'engine.table': file {str(table)!r} does not exist"
     else:
         try:
-            load_table_2_1(table)
+            yield from _table_messages(eng, load_table_2_1(table), table)
         except TableError as exc:
             yield f"key 'engine.table': {exc}"
     valves = eng["valves"]
@@ -155,7 +178,11 @@ def check_engine_config(config: Mapping[str, Any], root: str | Path = ".") -> It
         if not _T_RANGE_K[0] <= float(val) <= _T_RANGE_K[1]:
             yield (f"key '{where}': {val} K is not a physical temperature; allowed: "
                    f"{_T_RANGE_K[0]:g} .. {_T_RANGE_K[1]:g} K")
-    lo, hi = (float(x) for x in eng["calibration"]["window_cad"])
-    if not th0 <= lo < hi <= th1:
-        yield (f"key 'engine.calibration.window_cad': [{lo:g}, {hi:g}] must be increasing and "
-               f"inside the simulated window [{th0:g}, {th1:g}] CAD")
+    windows = [("engine.calibration.window_cad", eng["calibration"]["window_cad"])]
+    windows += [(f"engine.calibration.other_windows_cad[{i}]", w)
+                for i, w in enumerate(eng["calibration"].get("other_windows_cad", ()))]
+    for key, window in windows:
+        lo, hi = (float(x) for x in window)
+        if not th0 <= lo < hi <= th1:
+            yield (f"key '{key}': [{lo:g}, {hi:g}] must be increasing and inside the simulated "
+                   f"window [{th0:g}, {th1:g}] CAD")

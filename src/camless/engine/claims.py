@@ -134,7 +134,8 @@ def mixed_zone_onset_claim(theta_cad, m1_kg, m_cyl_kg, ivo_cad: float,
                            fraction: float = 0.01) -> ClaimValue:
     """Section 2.3.1: "the mixed zone is generated after 40 CAD because of a back flow in the
     beginning of IVO".  Value: first angle after IVO where the mixed zone holds ``fraction`` of
-    the cylinder mass."""
+    the cylinder mass; ``holds`` only says that the zone appears at all, the verdict compares
+    the angle with the thesis's 40 CAD within the tolerance of ``thesis_claims.csv``."""
     theta = np.asarray(theta_cad, dtype=float)
     frac = np.asarray(m1_kg, dtype=float) / np.asarray(m_cyl_kg, dtype=float)
     idx = np.flatnonzero((theta > ivo_cad) & (frac >= fraction))
@@ -142,7 +143,7 @@ def mixed_zone_onset_claim(theta_cad, m1_kg, m_cyl_kg, ivo_cad: float,
     return ClaimValue("mixed_zone_onset", "the mixed zone appears only after about 40 CAD, "
                       "because of back-flow right after IVO (sec. 2.3.1, Fig. 2.6)",
                       f"first angle with m_1 >= {fraction:g} m_cyl", onset, "CAD", "40",
-                      bool(np.isfinite(onset) and onset > ivo_cad))
+                      bool(np.isfinite(onset)))
 
 
 def study_claims(labels, mixing_degree, m2_ivo_kg, T2_ivo_K, m2_ivc_kg) -> list[ClaimValue]:

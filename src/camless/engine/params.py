@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from camless.configcheck import ConfigError
 from camless.engine.checks import VALVE_NAMES
 from camless.engine.gas import IdealGas
 from camless.engine.geometry import EngineGeometry, cylinder_volume
@@ -31,10 +32,6 @@ __all__ = [
     "model_from_config",
     "VALVE_NAMES",
 ]
-
-
-class ConfigError(ValueError):
-    """The engine configuration is invalid; the message names the keys."""
 
 
 @dataclass(frozen=True)
@@ -74,7 +71,7 @@ class FlowParams:
     """
 
     Cd: float = 0.85
-    linear_pressure_ratio: float = 0.995
+    linear_pressure_ratio: float = 0.9999
 
 
 @dataclass(frozen=True)

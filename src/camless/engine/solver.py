@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -47,6 +49,12 @@ class SolverOptions:
     atol_rel: float = 1e-10
     h_max_cad: float = 5.0
     max_steps: int = 2_000_000
+
+    @classmethod
+    def from_config(cls, solver: Mapping[str, Any]) -> SolverOptions:
+        """From the ``engine.solver`` config section (``rtol``, ``atol_rel``, ``h_max_cad``)."""
+        return cls(rtol=float(solver["rtol"]), atol_rel=float(solver["atol_rel"]),
+                   h_max_cad=float(solver["h_max_cad"]))
 
 
 _REASONS = {

@@ -37,3 +37,20 @@ set-resources:
     runtime: 10
     mem_mb: 1000
     cpus_per_task: 2
+  volterra_spectra:
+    runtime: 10
+    mem_mb: 1000
+  # Engine strand: Cantera reference, least-squares calibration (tens of model runs), one job
+  # per valve-timing study and per sensitivity batch (one maximum lift x every ramp).
+  engine_reference:
+    runtime: 10
+    mem_mb: 1000
+  engine_calibration:
+    runtime: 15
+    mem_mb: 1000
+  engine_study:
+    runtime: 10
+    mem_mb: 1000
+  engine_sensitivity:
+    runtime: 15
+    mem_mb: 1000
