@@ -176,13 +176,18 @@ volterra:
     n_check_tuples: 2
   spectra:
     # Sec. 3.3.2: "omega_k in {1, 2, ..., 100} in Hz" and A = 1.25 mm; Fig. 3.7 adds 0.50 and
-    # 1.75 mm.  At 1.75 mm the tones near resonance leave the valid region (piston below its
-    # seat; pressure excursion beyond the series' radius): they are flagged, not reported.
+    # 1.75 mm.  At 1.75 mm the tones near resonance cannot be summed (spool/pressure excursion
+    # beyond the series' radius at 17-26 Hz, orders 5-6 not shrinking at 23-40 Hz, predicted
+    # piston below its seat at 14-29 Hz): they are flagged with the reason, not reported.
     f_min_Hz: 1.0
     f_max_Hz: 100.0
     n_frequencies: 100
     amplitudes_mm: [0.50, 1.25, 1.75]
     report_amplitude_mm: 1.25
+    # Chosen: a tone is summed only if orders N+1 and N+2 are at most half the size of orders
+    # N-1 and N (then the neglected tail is about as large as the last order kept).  At
+    # 1.25 mm the largest ratio is 0.42 (near 30 Hz); at 0.50 mm 0.07.
+    max_tail_ratio: 0.5
   sweep:
     # Simulated orifices: the smooth (3.30) plant the series expands (convergence evidence)
     # and the original (3.26) the thesis simulated (Figs. 3.1, 3.6).
@@ -203,3 +208,14 @@ volterra:
     max_time_s: 30.0
     # Fig. 3.1 shows harmonics 0..5.
     n_harmonics: 5
+  convergence:
+    # Issue item 6, evidence that the series converges as it should: at small amplitudes the
+    # order-N error of harmonic m shrinks as A^p, p the first omitted order of m's parity.
+    # Chosen: amplitudes a factor 2 apart, small enough that the first omitted order dominates
+    # (0.05-0.2 mm, 4-16 % of the thesis amplitude); below resonance, at it, and above it.
+    amplitudes_mm: [0.05, 0.10, 0.20]
+    frequencies_Hz: [10.0, 25.0, 60.0]
+    # Chosen: errors down to ~1e-13 mm must be resolved (order 4, m = 0 at 0.05 mm), so the
+    # simulation runs at 40 kHz with successive periods equal to 1e-12.
+    min_rate_Hz: 40000.0
+    steady_tol: 1.0e-12

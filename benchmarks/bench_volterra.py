@@ -56,6 +56,10 @@ def bench_spectra(model: NonlinearActuator) -> None:
           f"agree to {agree:.1e} of |Y1|)")
     report("spectra 100 f x 3 A, N = 4 (target <= 50 ms, >= 1000x)", ours,
            "Carleman", t_lit, target=f"{'OK' if ours <= 0.05 else 'OVER 50 ms'}")
+    poly6 = polynomial_system(model, 6)
+    t_tail = best_time(lambda: harmonic_spectra(poly6, F_HZ, AMPS, order=4, tail_check=True),
+                       repeat=1)
+    print(f"(with the pipeline's tail check, orders 5 and 6 added: {t_tail:.2f} s)")
 
 
 def bench_sweep(model: NonlinearActuator) -> None:

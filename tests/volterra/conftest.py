@@ -16,3 +16,9 @@ def actuator(repo):
 @pytest.fixture(scope="session")
 def poly4(actuator):
     return polynomial_system(actuator, order=4)
+
+
+@pytest.fixture(scope="session")
+def poly6(actuator):
+    """Order 6: order-4 spectra with the tail check (orders 5 and 6)."""
+    return polynomial_system(actuator, order=6)

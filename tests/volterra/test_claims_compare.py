@@ -2,10 +2,13 @@
 
 import numpy as np
 import pytest
+from scipy.optimize import minimize
 
 from camless.volterra.claims import (
+    correspondence_claims,
     fundamental_amplitude_claims,
     h2_peak_claims,
+    h3_peak_claims,
     harmonic_peak_claims,
 )
 from camless.volterra.compare import harmonic_errors
@@ -20,10 +23,30 @@ def test_h2_peak_claims_locate_the_maximum():
 
 
 def test_h2_of_the_actuator_peaks_on_the_anti_diagonal(poly4):
-    g = np.linspace(-60, 60, 61)
+    """The grid peak of the claim agrees with a continuous maximization of |H2| started
+    elsewhere: (-29.5, 29.5) Hz, i.e. 4.5 Hz above the resonance of |H1| -- the thesis's
+    "near (25, -25) Hz" is therefore not reproduced (claims table), which this test records."""
+    g = np.linspace(-60, 60, 121)
     F1, F2 = np.meshgrid(g, g, indexing="ij")
     c = h2_peak_claims(g, g, gfrf(poly4, np.stack([F1, F2], axis=-1)))
-    assert abs(c["h2_peak_f1_plus_f2"]) <= 2.0 and 20 <= c["h2_peak_abs_f1"] <= 35
+    best = minimize(lambda x: -abs(gfrf(poly4, np.asarray(x))), [-24.0, 24.0],
+                    method="Nelder-Mead", options={"xatol": 1e-6, "fatol": 1e-14})
+    assert best.success
+    assert abs(best.x[0] + best.x[1]) < 1e-3 and abs(abs(best.x[0]) - 29.49) < 0.02
+    assert abs(c["h2_peak_f1_plus_f2"]) <= 1.0
+    assert abs(c["h2_peak_abs_f1"] - abs(best.x[0])) <= 1.0
+
+
+def test_h3_peak_and_correspondence_claims():
+    g = np.linspace(-50, 50, 101)
+    F1, F2 = np.meshgrid(g, g, indexing="ij")
+    h3 = np.exp(-((F1 + 25) ** 2 + (F2 - 24) ** 2) / 10)
+    assert h3_peak_claims(g, g, h3) == {"h3_peak_abs_f1": 25.0, "h3_peak_f1_plus_f2": -1.0}
+    rel = {"tanh": np.array([[1.0, 0.2, 1.0], [0.05, 0.01, 0.3]])}
+    c = correspondence_claims(rel, order=2, nonlinear=(0, 2))
+    assert c["spectra_match_tanh_orifice_y1"] == 0.01
+    assert c["spectra_match_tanh_orifice_harmonics"] == 0.3
+    assert np.isnan(c["spectra_match_sharp_orifice_y1"])
 
 
 def test_harmonic_peaks_skip_invalid_tones():

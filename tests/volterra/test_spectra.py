@@ -8,8 +8,9 @@ import pytest
 from camless.actuator.nonlinear import NonlinearActuator
 from camless.actuator.simulate import SweepSettings, sine_sweep
 from camless.volterra.carleman import carleman
+from camless.volterra.compare import amplitude_convergence
 from camless.volterra.gfrf import gfrf, gfrf_carleman
-from camless.volterra.spectra import SeriesDivergenceError, harmonic_spectra
+from camless.volterra.spectra import SeriesDivergenceError, describe_tone, harmonic_spectra
 from camless.volterra.taylor import polynomial_system
 
 
@@ -42,34 +43,25 @@ def test_divergent_series_is_flagged_not_summed(actuator):
     s = harmonic_spectra(poly, [2.0, 25.0], [1.25e-3])
     assert s.converges[0, 0] and not s.converges[0, 1]
     assert np.all(np.isfinite(s.Y[0, 0])) and np.all(np.isnan(s.Y[0, 1]))
+    assert "radius of convergence" in describe_tone(s, 0, 1)
+    assert describe_tone(s, 0, 0) == "reported"
     with pytest.raises(SeriesDivergenceError, match="radius of convergence"):
         harmonic_spectra(poly, [25.0], [1.25e-3], on_divergence="raise")
     with pytest.raises(ValueError, match="truncation order"):
         harmonic_spectra(poly.truncated(2), [25.0], [1e-3], order=3)
 
 
-def _expected_error_power(N, m):
-    """Smallest order n > N with the parity of harmonic m (orders n contribute to m = n, n-2..)."""
-    n = N + 1
-    while (n - m) % 2 or n < m:
-        n += 1
-    return n
-
-
 def test_truncation_error_shrinks_with_the_predicted_power_of_amplitude(actuator, poly4):
-    """At small amplitude, |Y_model,N(m) - Y_sim(m)| ~ A^p with p the first omitted order."""
+    """At small amplitude, |Y_model,N(m) - Y_sim(m)| ~ A^p with p the first omitted order
+    (the simulation is the independent side: RK4 on the nonlinear model, not the series)."""
     f = np.array([10.0, 25.0])
     amps = np.array([0.05, 0.1, 0.2]) * 1e-3
     sim = sine_sweep(actuator, f, amps, SweepSettings(min_rate_hz=40e3, steady_tol=1e-12))
     assert np.all(sim.status == 0)
     spec = harmonic_spectra(poly4, f, amps)
-    for N in range(1, 5):
-        Y = spec.truncated(N)
-        for m in range(N + 1):
-            err = np.abs(Y[:, :, m] - sim.Y[:, :, m])
-            for i in range(f.size):
-                slope = np.polyfit(np.log(amps), np.log(err[:, i]), 1)[0]
-                assert abs(slope - _expected_error_power(N, m)) < 0.1, (N, m, f[i], slope)
+    conv = amplitude_convergence(spec.Y_by_order, sim.Y, amps)
+    assert conv.expected[0].tolist() == [2, 3, 2, 3, 4] and conv.expected[3, 0] == 6
+    assert conv.max_deviation < 0.1, conv.slope
 
 
 def test_model_tracks_simulation_at_thesis_amplitude(actuator, poly4):
@@ -83,3 +75,33 @@ def test_model_tracks_simulation_at_thesis_amplitude(actuator, poly4):
     near = (f > 15) & (f < 35)
     assert np.all(np.abs(spec.Y[0, near, 1] - sim.Y[0, near, 1]) < lin[near])
     assert math.isclose(spec.amplitude[0], 1.25e-3)
+
+
+def test_tail_check_needs_two_more_orders(poly4):
+    with pytest.raises(ValueError, match="minus 2 for the tail check"):
+        harmonic_spectra(poly4, [25.0], [1e-3], order=3, tail_check=True)
+    s = harmonic_spectra(poly4, [25.0], [1e-3], tail_check=True)
+    assert s.order == 2 and np.isfinite(s.tail_ratio).all()
+
+
+def test_tail_and_valid_region_checks_against_simulation(actuator, poly6):
+    """At 1.75 mm, where the thesis's amplitude range ends: every tone the simulation finds
+    outside the valid region is withheld, the predicted-trajectory check raises no false alarm,
+    and every tone reported is accurate; at 0.50 mm everything is reported."""
+    f = np.array([10.0, 12.0, 14.0, 18.0, 25.0, 29.0, 31.0, 33.0, 36.0, 44.0, 60.0])
+    sim = sine_sweep(actuator, f, [1.75e-3])
+    spec = harmonic_spectra(poly6, f, [1.75e-3], order=4, tail_check=True)
+    sim_valid = sim.status[0] == 0
+    rep = spec.reported[0]
+    assert not np.any(rep & ~sim_valid), f[rep & ~sim_valid]
+    assert not np.any(~spec.in_valid_region[0] & sim_valid), f[~spec.in_valid_region[0]]
+    rel = np.abs(spec.Y[0, rep, 1] - sim.Y[0, rep, 1]) / np.abs(sim.Y[0, rep, 1])
+    assert rel.max() < 0.025  # measured 0.022 at 44 Hz
+    # tones the tail check alone withholds are the inaccurate ones
+    tail_only = sim_valid & ~rep & spec.in_valid_region[0]
+    assert tail_only.any()
+    Y = spec.Y_by_order[:, 0].sum(axis=0)
+    rel_tail = np.abs(Y[tail_only, 1] - sim.Y[0, tail_only, 1]) / np.abs(sim.Y[0, tail_only, 1])
+    assert rel_tail.min() > rel.max()
+    small = harmonic_spectra(poly6, f, [0.5e-3], order=4, tail_check=True)
+    assert small.reported.all() and np.nanmax(small.tail_ratio) < 0.1

@@ -39,8 +39,9 @@ def test_shipped_configs_pass_the_volterra_checks():
 BAD = [
     ("k_tanh_per_m", 0.0, ["volterra.k_tanh_per_m", "> 0"]),
     ("order", 0, ["volterra.order", ">= 1"]),
-    ("order", 9, ["volterra.order", "<= 8"]),
+    ("order", 7, ["volterra.order", "<= 6"]),
     ("order", 2.5, ["volterra.order", "integer"]),
+    ("spectra.max_tail_ratio", 1.0, ["volterra.spectra.max_tail_ratio", "< 1"]),
     ("spectra.amplitudes_mm", [1.25, 0.5], ["volterra.spectra.amplitudes_mm", "increase"]),
     ("spectra.amplitudes_mm", [0.5, -1.0], ["volterra.spectra.amplitudes_mm", "> 0"]),
     ("spectra.amplitudes_mm", [0.5, 0.501], ["volterra.spectra.amplitudes_mm", "two decimals"]),

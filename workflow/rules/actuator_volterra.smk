@@ -125,6 +125,35 @@ rule volterra_errors:
         "../scripts/volterra_errors.py"
 
 
+rule volterra_convergence:
+    message:
+        "Volterra: truncation error against amplitude at A = {VOL[convergence][amplitudes_mm]} mm"
+    input:
+        table=ACT["table"],
+    output:
+        h5=f"{RESULTS}/actuator/volterra_convergence.h5",
+        csv=report(
+            f"{RESULTS}/actuator/volterra_convergence.csv",
+            caption="../report/volterra_convergence.rst",
+            category="Chapter 3: actuator",
+            subcategory="Analytic spectra",
+        ),
+    params:
+        science={
+            "inner_loop": ACT["inner_loop"],
+            "volterra": pick(VOL, "k_tanh_per_m", "order", "convergence"),
+        },
+        code=code_hash("volterra_convergence.py"),
+    log:
+        log_path("actuator", "volterra_convergence"),
+    benchmark:
+        bench_path("actuator", "volterra_convergence")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/volterra_convergence.py"
+
+
 _VOL_FIG_INPUTS = {
     "3.1": {"sweep": VOL_SWEEP.format(orifice="sharp" if "sharp" in VOL_ORIFICES else VOL_SIM,
                                       amp=VOL_REPORT_AMP)},
@@ -181,6 +210,7 @@ rule claims_volterra:
     input:
         gfrf=rules.volterra_gfrf.output[0],
         spectra=rules.volterra_spectra.output[0],
+        errors=rules.volterra_errors.output.h5,
         sweeps=[VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS],
     output:
         f"{RESULTS}/volterra/claims.h5",
@@ -198,5 +228,6 @@ rule claims_volterra:
 
 
 ALL_TARGETS.extend(f"{RESULTS}/actuator/{n}.png" for n in _VOL_FIG_NAMES.values())
+ALL_TARGETS.extend(rules.volterra_convergence.output)
 ALL_TARGETS.extend(rules.volterra_errors.output)
 CLAIM_STRANDS.append("volterra")

@@ -5,7 +5,7 @@ description: >
   (k_st, x_peq) and Table 3.1 come from the actuator section.
 type: object
 additionalProperties: false
-required: [k_tanh_per_m, order, gfrf, spectra, sweep]
+required: [k_tanh_per_m, order, gfrf, spectra, sweep, convergence]
 properties:
   k_tanh_per_m:
     description: sharpness k of the tanh orifice switch (3.30) [1/m]
@@ -13,10 +13,10 @@ properties:
     exclusiveMinimum: 0
     maximum: 1000000
   order:
-    description: truncation order N of the Taylor series (3.37) and of the Volterra series
+    description: truncation order N of the Taylor series (3.37) and of the Volterra series; at most 6 because the spectra stage also expands to N + 2 for its tail check and the Kronecker matrices A_k (5 x 5^k) are capped at k = 8
     type: integer
     minimum: 1
-    maximum: 8
+    maximum: 6
   gfrf:
     type: object
     additionalProperties: false
@@ -45,7 +45,8 @@ properties:
   spectra:
     type: object
     additionalProperties: false
-    required: [f_min_Hz, f_max_Hz, n_frequencies, amplitudes_mm, report_amplitude_mm]
+    required: [f_min_Hz, f_max_Hz, n_frequencies, amplitudes_mm, report_amplitude_mm,
+               max_tail_ratio]
     properties:
       f_min_Hz:
         description: lowest input frequency of the single tones [Hz]
@@ -76,6 +77,11 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 10
+      max_tail_ratio:
+        description: largest accepted size of orders N+1, N+2 relative to orders N-1, N of a tone's spectrum [-]
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
   sweep:
     type: object
     additionalProperties: false
@@ -124,3 +130,36 @@ properties:
         type: integer
         minimum: 1
         maximum: 20
+  convergence:
+    type: object
+    additionalProperties: false
+    required: [amplitudes_mm, frequencies_Hz, min_rate_Hz, steady_tol]
+    properties:
+      amplitudes_mm:
+        description: small input amplitudes of the truncation-error slopes [mm] (at least two, increasing)
+        type: array
+        minItems: 2
+        maxItems: 20
+        items:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 10
+      frequencies_Hz:
+        description: input frequencies of the truncation-error slopes [Hz]
+        type: array
+        minItems: 1
+        maxItems: 100
+        items:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 10000
+      min_rate_Hz:
+        description: lowest RK4 step rate of these (smooth-orifice) simulations [Hz]
+        type: number
+        minimum: 1000
+        maximum: 10000000
+      steady_tol:
+        description: periodic steady state tolerance of these simulations
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.01

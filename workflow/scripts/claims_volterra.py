@@ -5,29 +5,37 @@ import numpy as np
 from camless.artifacts import Data, read_artifact, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.claims import (
+    correspondence_claims,
     fundamental_amplitude_claims,
     h2_peak_claims,
+    h3_peak_claims,
     harmonic_peak_claims,
 )
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
     g = read_artifact(snakemake.input.gfrf, stage="volterra_gfrf",
-                      require=["f", "H1", "grid_f", "H2"])
+                      require=["f", "H1", "grid_f", "H2", "H3_slice"])
     spec = read_artifact(snakemake.input.spectra, stage="volterra_spectra",
-                         require=["f", "amplitude", "Y", "converges"])
+                         require=["f", "amplitude", "Y", "reported"])
     sims = [read_artifact(p, stage="volterra_sweep", require=["f", "Y", "valid", "amplitude"])
             for p in snakemake.input.sweeps]
+    errors = read_artifact(snakemake.input.errors, stage="volterra_errors", require=["orders"])
     values = dict(h2_peak_claims(g["grid_f"], g["grid_f"], g["H2"]))
+    values.update(h3_peak_claims(g["grid_f"], g["grid_f"], g["H3_slice"]))
+    order = int(spec.attrs["order"])
+    rel = {o: errors[f"{o}/relative_median"] for o in ("sharp", "tanh")
+           if f"{o}/relative_median" in errors.data}
+    values.update(correspondence_claims(rel, order))
     k = int(np.argmin(np.abs(spec["amplitude"] - science["report_amplitude_mm"] * 1e-3)))
-    values.update(harmonic_peak_claims(spec["f"], spec["Y"][k], spec["converges"][k]))
+    values.update(harmonic_peak_claims(spec["f"], spec["Y"][k], spec["reported"][k]))
     f_res = float(g["f"][int(np.argmax(np.abs(g["H1"])))])
     amps = np.array([float(s["amplitude"]) for s in sims])
     v_sim, used_sim, norm_sim = fundamental_amplitude_claims(
         spec["f"], amps, np.stack([s["Y"] for s in sims]), np.stack([s["valid"] for s in sims]),
         f_res)
     v_mod, used_mod, norm_mod = fundamental_amplitude_claims(
-        spec["f"], spec["amplitude"], spec["Y"], spec["converges"], f_res)
+        spec["f"], spec["amplitude"], spec["Y"], spec["reported"], f_res)
     values["fundamental_falls_with_amplitude_sim"] = v_sim
     values["fundamental_falls_with_amplitude_model"] = v_mod
     for name, norm, used in (("simulation", norm_sim, used_sim), ("model", norm_mod, used_mod)):
@@ -44,6 +52,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         params={"science": science,
                 "inputs": {"gfrf": g.attrs["params_sha256"],
                            "spectra": spec.attrs["params_sha256"],
+                           "errors": errors.attrs["params_sha256"],
                            "sweeps": [s.attrs["params_sha256"] for s in sims]}},
         code_sha256=snakemake.params.code,
         data={

@@ -34,7 +34,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                                   g["H3_slice"], float(g.attrs["h3_f3_Hz"]))
     elif which in ("3.6", "3.7"):
         spec = read_artifact(inp.spectra, stage="volterra_spectra",
-                             require=["f", "amplitude", "Y", "converges"])
+                             require=["f", "amplitude", "Y", "reported"])
         amps, Ys, valid, arts = sweeps(inp.sweeps)
         if which == "3.6":
             k = int(np.argmin(np.abs(spec["amplitude"] - rep)))
@@ -42,12 +42,12 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
             alt = None
             if "sharp" in inp.keys():
                 alt = read_artifact(inp.sharp, stage="volterra_sweep", require=["Y"])["Y"]
-            fig = plots.fig_3_6_spectra(spec["f"], spec["Y"][k], spec["converges"][k], Ys[j],
+            fig = plots.fig_3_6_spectra(spec["f"], spec["Y"][k], spec["reported"][k], Ys[j],
                                         valid[j], rep, Y_sim_alt=alt,
                                         alt_label="simulation, orifice (3.26)")
         else:
             fig = plots.fig_3_7_fundamental(spec["f"], spec["amplitude"], Ys, valid, spec["Y"],
-                                            spec["converges"])
+                                            spec["reported"])
     elif which == "3.8":
         loop = science["inner_loop"]
         model = NonlinearActuator.from_table(inp.table, loop["k_st_A_per_m"], loop["x_peq_mm"],

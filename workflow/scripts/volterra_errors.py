@@ -15,14 +15,14 @@ from camless.volterra.compare import harmonic_errors
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
     spec = read_artifact(snakemake.input.spectra, stage="volterra_spectra",
-                         require=["f", "amplitude", "Y_by_order", "converges"])
+                         require=["f", "amplitude", "Y_by_order", "reported"])
     k = int(np.argmin(np.abs(spec["amplitude"] - science["report_amplitude_mm"] * 1e-3)))
     data, rows = {}, []
     for orifice, path in zip(science["orifices"], snakemake.input.sweeps, strict=True):
         sim = read_artifact(path, stage="volterra_sweep", require=["f", "Y", "valid"])
         if not np.allclose(sim["f"], spec["f"]):
             raise ValueError(f"{path}: frequency grid differs from {snakemake.input.spectra}")
-        err = harmonic_errors(spec["Y_by_order"][:, k], sim["Y"], spec["converges"][k],
+        err = harmonic_errors(spec["Y_by_order"][:, k], sim["Y"], spec["reported"][k],
                               sim["valid"])
         log.info("%s orifice, A = %.2f mm, %d frequencies valid in both", orifice,
                  spec["amplitude"][k] * 1e3, err.n_frequencies[0, 0])

@@ -8,7 +8,15 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["fundamental_amplitude_claims", "h2_peak_claims", "harmonic_peak_claims"]
+__all__ = ["correspondence_claims", "fundamental_amplitude_claims", "h2_peak_claims",
+           "h3_peak_claims", "harmonic_peak_claims"]
+
+
+def _grid_peak(f1_hz, f2_hz, values, prefix: str) -> dict[str, float]:
+    mag = np.abs(np.asarray(values))
+    i, j = np.unravel_index(np.argmax(mag), mag.shape)
+    f1, f2 = float(np.asarray(f1_hz)[i]), float(np.asarray(f2_hz)[j])
+    return {f"{prefix}_peak_abs_f1": abs(f1), f"{prefix}_peak_f1_plus_f2": f1 + f2}
 
 
 def h2_peak_claims(f1_hz, f2_hz, h2) -> dict[str, float]:
@@ -26,10 +34,52 @@ def h2_peak_claims(f1_hz, f2_hz, h2) -> dict[str, float]:
         ``h2_peak_abs_f1`` = ``|f1|`` at the peak [Hz], ``h2_peak_f1_plus_f2`` = ``f1 + f2`` at
         the peak [Hz] (0 on the anti-diagonal, where (3.10) feeds Y(0)).
     """
-    mag = np.abs(np.asarray(h2))
-    i, j = np.unravel_index(np.argmax(mag), mag.shape)
-    f1, f2 = float(np.asarray(f1_hz)[i]), float(np.asarray(f2_hz)[j])
-    return {"h2_peak_abs_f1": abs(f1), "h2_peak_f1_plus_f2": f1 + f2}
+    return _grid_peak(f1_hz, f2_hz, h2, "h2")
+
+
+def h3_peak_claims(f1_hz, f2_hz, h3_slice) -> dict[str, float]:
+    """Location of the largest ``|H3(j w1, j w2, j w3)|`` on the slice at ``f3`` near the
+    resonance (Fig. 3.5c: peaks "near (25 Hz, -25 Hz, 25 Hz) and (-25 Hz, 25 Hz, 25 Hz)").
+
+    Returns ``h3_peak_abs_f1`` and ``h3_peak_f1_plus_f2`` [Hz] as :func:`h2_peak_claims`.
+    """
+    return _grid_peak(f1_hz, f2_hz, h3_slice, "h3")
+
+
+def correspondence_claims(relative_median: dict[str, np.ndarray], order: int,
+                          nonlinear=(0, 2, 3, 4)) -> dict[str, float]:
+    """How well the order-N spectra match simulation (Fig. 3.6: "good correspondence").
+
+    Parameters
+    ----------
+    relative_median : dict of str to ndarray (N, H)
+        Per simulated orifice (``"sharp"``, ``"tanh"``), the median over frequency of
+        ``|Y_model - Y_sim| / |Y_sim|`` per truncation order and harmonic
+        (:class:`~camless.volterra.compare.HarmonicErrors`).
+    order : int
+        Truncation order N whose errors are claimed.
+    nonlinear : tuple of int
+        Harmonics summarized by the worst median.
+
+    Returns
+    -------
+    dict
+        ``spectra_match_<orifice>_orifice_y1``: median relative error of Y(jw);
+        ``spectra_match_<orifice>_orifice_harmonics``: the largest median relative error of
+        the other harmonics; NaN for an orifice that was not simulated.
+    """
+    out = {}
+    for orifice in ("sharp", "tanh"):
+        rel = relative_median.get(orifice)
+        if rel is None:
+            out[f"spectra_match_{orifice}_orifice_y1"] = float("nan")
+            out[f"spectra_match_{orifice}_orifice_harmonics"] = float("nan")
+            continue
+        row = np.asarray(rel)[order - 1]
+        out[f"spectra_match_{orifice}_orifice_y1"] = float(row[1])
+        out[f"spectra_match_{orifice}_orifice_harmonics"] = float(
+            max(row[m] for m in nonlinear if m < row.size))
+    return out
 
 
 def harmonic_peak_claims(f_hz, Y, valid, harmonics=(0, 2, 3, 4)) -> dict[str, float]:

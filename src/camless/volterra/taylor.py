@@ -83,6 +83,11 @@ class PolynomialSystem:
     radius : dict
         Radii of convergence in *physical* units: ``{"x_s": pi/(2k) [m], "p_c": min(p_seq,
         p_req) [Pa]}``; the double series converges absolutely on that polydisc.
+    bounds : dict
+        The plant's valid region in physical units, for the state deviations of (3.34):
+        ``{"x_peq": [m], "p_seq": [Pa], "p_req": [Pa]}`` -- the piston stays above its seat
+        while ``x_p - x_peq > -x_peq``, and ``p_r < p_c < p_s`` while
+        ``-p_req < p_c - p_ceq < p_seq``.
     """
 
     A: tuple[np.ndarray, ...]
@@ -90,6 +95,7 @@ class PolynomialSystem:
     C: np.ndarray
     scaling: Scaling
     radius: dict
+    bounds: dict
 
     @property
     def order(self) -> int:
@@ -103,7 +109,8 @@ class PolynomialSystem:
         """The same expansion truncated at a lower order."""
         if not 1 <= order <= self.order:
             raise ValueError(f"order must be in 1..{self.order}, got {order}")
-        return PolynomialSystem(self.A[:order], self.B, self.C, self.scaling, self.radius)
+        return PolynomialSystem(self.A[:order], self.B, self.C, self.scaling, self.radius,
+                                self.bounds)
 
     def vector_field(self, z, v) -> np.ndarray:
         """Evaluate the truncated polynomial field at scaled states ``z`` (shape (..., n))."""
@@ -261,4 +268,5 @@ def polynomial_system(model: NonlinearActuator, order: int = 4,
     B = np.array([0.0, 0.0, 0.0, 0.0, a["a51"]]) * sc.input / s
     C = np.array([1.0, 0.0, 0.0, 0.0, 0.0]) * s / sc.output
     radius = {"x_s": math.pi / (2 * model.k_tanh), "p_c": min(model.eq.p_seq, model.eq.p_req)}
-    return PolynomialSystem(A=tuple(A), B=B, C=C, scaling=sc, radius=radius)
+    bounds = {"x_peq": model.loop.x_peq, "p_seq": model.eq.p_seq, "p_req": model.eq.p_req}
+    return PolynomialSystem(A=tuple(A), B=B, C=C, scaling=sc, radius=radius, bounds=bounds)

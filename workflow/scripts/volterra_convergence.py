@@ -1,0 +1,60 @@
+"""Truncation error against amplitude at small amplitudes: the slope of every (order N, harmonic
+m, frequency) beside the power the series predicts -> volterra_convergence.h5 and .csv."""
+
+import csv
+
+import numpy as np
+
+from camless.actuator.nonlinear import NonlinearActuator
+from camless.actuator.simulate import SweepSettings, sine_sweep
+from camless.artifacts import Data, write_artifact
+from camless.runlog import stage_log
+from camless.volterra.compare import amplitude_convergence
+from camless.volterra.spectra import harmonic_spectra
+from camless.volterra.taylor import polynomial_system
+
+with stage_log(snakemake.log[0], snakemake.rule) as log:
+    science = dict(snakemake.params.science)
+    loop, vol = science["inner_loop"], science["volterra"]
+    cv = vol["convergence"]
+    model = NonlinearActuator.from_table(snakemake.input.table, loop["k_st_A_per_m"],
+                                         loop["x_peq_mm"], vol["k_tanh_per_m"], "tanh")
+    f = np.asarray(cv["frequencies_Hz"], dtype=float)
+    amps = np.asarray(cv["amplitudes_mm"], dtype=float) * 1e-3
+    N = vol["order"]
+    sim = sine_sweep(model, f, amps, SweepSettings(min_rate_hz=cv["min_rate_Hz"],
+                                                   n_harmonics=N, steady_tol=cv["steady_tol"]))
+    if not sim.valid.all():
+        raise RuntimeError("convergence study: simulation invalid at small amplitude: "
+                           + "; ".join(sim.problems()))
+    spec = harmonic_spectra(polynomial_system(model, N), f, amps)
+    conv = amplitude_convergence(spec.Y_by_order, sim.Y, amps)
+    rows = []
+    for n in conv.orders:
+        for m in conv.harmonics:
+            s = conv.slope[n - 1, m]
+            log.info("N = %d, harmonic %d: error ~ A^%s (predicted %d)", n, m,
+                     np.array2string(s, precision=3), conv.expected[n - 1, m])
+            rows += [[int(n), int(m), float(fi), float(si), int(conv.expected[n - 1, m])]
+                     for fi, si in zip(f, s, strict=True)]
+    log.info("largest deviation of a slope from its prediction: %.3g", conv.max_deviation)
+    write_artifact(
+        snakemake.output.h5, stage=snakemake.rule, params=science,
+        code_sha256=snakemake.params.code,
+        data={
+            "f": Data(f, "Hz", "input frequencies"),
+            "amplitude": Data(amps, "m", "input amplitudes"),
+            "orders": Data(conv.orders, "1", "truncation orders N"),
+            "harmonics": Data(conv.harmonics, "1", "harmonics m"),
+            "slope": Data(conv.slope, "1", "d log|error| / d log A [N - 1, m, frequency]"),
+            "expected": Data(conv.expected, "1", "first omitted order of m's parity [N - 1, m]"),
+            "error": Data(conv.error, "m", "|Y_model,N - Y_sim| [N - 1, m, amplitude, "
+                          "frequency]"),
+            "max_deviation": Data(conv.max_deviation, "1", "max |slope - expected|"),
+        },
+    )
+    with open(snakemake.output.csv, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["order_N", "harmonic_m", "f_Hz", "slope", "predicted_power"])
+        for r in rows:
+            w.writerow(r[:3] + [f"{r[3]:.4f}", r[4]])
