@@ -108,3 +108,13 @@ def test_unsupported_requests_raise(actuator):
     for bad in (0, 9, 2.5):
         with pytest.raises(ValueError, match="truncation order"):
             polynomial_system(actuator, order=bad)
+
+
+def test_reduced_kronecker_form_is_exact(poly4):
+    """Only p_c and x_s enter the nonlinearity, so A_k z^(k) = A_k,red z_a^(k) exactly."""
+    assert poly4.nonlinear_states.tolist() == [2, 3]
+    z = np.random.default_rng(3).normal(size=(7, poly4.n))
+    za = z[:, poly4.nonlinear_states]
+    for k, (Ak, Ar) in enumerate(zip(poly4.A[1:], poly4.reduced_A, strict=True), start=2):
+        np.testing.assert_allclose(kronecker_power(za, k) @ Ar.T, kronecker_power(z, k) @ Ak.T,
+                                   rtol=1e-13, atol=1e-13 * np.abs(Ak).max())

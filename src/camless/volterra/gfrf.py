@@ -14,7 +14,9 @@ Two exact methods for the symmetric GFRF ``H_n(j w_1, ..., j w_n)``:
   the inner sum running over the ordered partitions of ``T`` into k non-empty blocks, with
   ``X_{i} = (s_i I - A_1)^{-1} B``.  Then ``H_n = C X_{1..n} / n!``.  This is the same series
   as (3.47) (the Carleman blocks are exactly these Kronecker terms), computed with 5 x 5 solves
-  vectorized over all frequency tuples.
+  vectorized over all frequency tuples.  The Kronecker products are formed only over the states
+  that enter a nonlinear term (:attr:`PolynomialSystem.nonlinear_states`: p_c and x_s), which
+  is exact -- every other column of A_k is zero -- and makes order k cost 2^k instead of 5^k.
 
 Frequencies are in Hz (``s = j 2 pi f``); GFRFs are in the scaled units of the
 :class:`~camless.volterra.taylor.PolynomialSystem` (output unit per input unit^n).
@@ -65,8 +67,12 @@ def state_gfrf(poly: PolynomialSystem, f_hz) -> np.ndarray:
     F = s.shape[0]
     m = poly.n
     A1 = poly.A[0]
+    act = poly.nonlinear_states  # the Kronecker terms need only these components
+    A_red = poly.reduced_A
+    a = act.size
     eye = np.eye(m)
     X: dict[int, np.ndarray] = {}
+    Xa: dict[int, np.ndarray] = {}
     K: dict[tuple[int, int], np.ndarray] = {}
     masks = sorted(range(1, 1 << n), key=lambda q: (bin(q).count("1"), q))
     for mask in masks:
@@ -78,16 +84,17 @@ def state_gfrf(poly: PolynomialSystem, f_hz) -> np.ndarray:
         else:
             rhs = np.zeros((F, m), dtype=complex)
             for k in range(2, min(size, poly.order) + 1):
-                acc = np.zeros((F, m**k), dtype=complex)
+                acc = np.zeros((F, a**k), dtype=complex)
                 for sub in _submasks(mask):
                     rest = mask ^ sub
                     if bin(rest).count("1") < k - 1:
                         continue
-                    tail = X[rest] if k == 2 else K[(rest, k - 1)]
-                    acc += (X[sub][:, :, None] * tail[:, None, :]).reshape(F, -1)
+                    tail = Xa[rest] if k == 2 else K[(rest, k - 1)]
+                    acc += (Xa[sub][:, :, None] * tail[:, None, :]).reshape(F, -1)
                 K[(mask, k)] = acc
-                rhs += acc @ poly.A[k - 1].T
+                rhs += acc @ A_red[k - 2].T
         X[mask] = np.linalg.solve(S[:, None, None] * eye - A1, rhs[:, :, None])[:, :, 0]
+        Xa[mask] = X[mask][:, act]
     return (X[(1 << n) - 1] / math.factorial(n)).reshape(lead + (m,))
 
 

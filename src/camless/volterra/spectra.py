@@ -177,8 +177,8 @@ def harmonic_spectra(poly: PolynomialSystem, f_hz, amplitude, *, order: int | No
         ``kernel(f_tuple_hz) -> H_n`` for one tuple, to evaluate (3.10) with another GFRF method
         (e.g. the literal Carleman formula); default: vectorized harmonic probing.
     tail_check : bool
-        Also compute orders N+1 and N+2 and judge the series' convergence by them (costs about
-        50x the order-4 spectra: order 6 has 2^6 probe subsets with 5^6-wide Kronecker terms).
+        Also compute orders N+1 and N+2 and judge the series' convergence by them (about 10x
+        the cost of the order-4 spectra: order 6 has 2^6 probe subsets).
     max_tail_ratio : float
         Largest accepted ``tail_ratio``.
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from itertools import combinations
 
 import numpy as np
@@ -104,6 +105,28 @@ class PolynomialSystem:
     @property
     def n(self) -> int:
         return self.B.shape[0]
+
+    @cached_property
+    def nonlinear_states(self) -> np.ndarray:
+        """Indices of the states that enter a nonlinear term (some ``A_k``, k >= 2, has a
+        non-zero column involving them); ``[2, 3]`` (p_c, x_s) for the actuator."""
+        n = self.n
+        used = np.zeros(n, dtype=bool)
+        for k, Ak in enumerate(self.A[1:], start=2):
+            used |= np.any(Ak.reshape(n, n, n ** (k - 1)) != 0, axis=(0, 2))
+        return np.flatnonzero(used)
+
+    @cached_property
+    def reduced_A(self) -> tuple[np.ndarray, ...]:
+        """``A_k`` restricted to the columns of :attr:`nonlinear_states` (k >= 2), shape
+        ``(n, a**k)`` with ``a`` nonlinear states: ``A_k z^(k) = A_k,red z_a^(k)`` exactly, since
+        every other column is zero."""
+        n, act = self.n, self.nonlinear_states
+        out = []
+        for k, Ak in enumerate(self.A[1:], start=2):
+            full = Ak.reshape((n,) + (n,) * k)
+            out.append(full[(slice(None),) + np.ix_(*([act] * k))].reshape(n, act.size**k))
+        return tuple(out)
 
     def truncated(self, order: int) -> PolynomialSystem:
         """The same expansion truncated at a lower order."""
