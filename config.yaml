@@ -215,7 +215,10 @@ volterra:
     # (0.05-0.2 mm, 4-16 % of the thesis amplitude); below resonance, at it, and above it.
     amplitudes_mm: [0.05, 0.10, 0.20]
     frequencies_Hz: [10.0, 25.0, 60.0]
-    # Chosen: errors down to ~1e-13 mm must be resolved (order 4, m = 0 at 0.05 mm), so the
-    # simulation runs at 40 kHz with successive periods equal to 1e-12.
-    min_rate_Hz: 40000.0
+    # Chosen: errors down to ~4e-14 mm must be resolved (order 4 at 60 Hz, 0.05 mm); RK4 at
+    # 40 kHz bends the 60 Hz slopes by 0.23, at 160 kHz by < 0.002, so 160 kHz, with
+    # successive periods equal to 1e-12.
+    min_rate_Hz: 160000.0
     steady_tol: 1.0e-12
+    # Chosen: the stage fails if any slope is further than this from its predicted power.
+    max_slope_deviation: 0.05

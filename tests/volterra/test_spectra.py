@@ -105,3 +105,9 @@ def test_tail_and_valid_region_checks_against_simulation(actuator, poly6):
     assert rel_tail.min() > rel.max()
     small = harmonic_spectra(poly6, f, [0.5e-3], order=4, tail_check=True)
     assert small.reported.all() and np.nanmax(small.tail_ratio) < 0.1
+
+
+def test_vanishing_orders_do_not_hide_a_growing_tail():
+    from camless.volterra.spectra import _ratio
+    r = _ratio(np.array([0.0, 1.0, 0.2]), np.array([0.0, 0.0, 1.0]))
+    assert r.tolist() == [0.0, np.inf, 0.2]

@@ -148,6 +148,7 @@ rule volterra_convergence:
         log_path("actuator", "volterra_convergence"),
     benchmark:
         bench_path("actuator", "volterra_convergence")
+    threads: 2
     conda:
         "../envs/camless.yaml"
     script:

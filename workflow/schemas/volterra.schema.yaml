@@ -133,7 +133,7 @@ properties:
   convergence:
     type: object
     additionalProperties: false
-    required: [amplitudes_mm, frequencies_Hz, min_rate_Hz, steady_tol]
+    required: [amplitudes_mm, frequencies_Hz, min_rate_Hz, steady_tol, max_slope_deviation]
     properties:
       amplitudes_mm:
         description: small input amplitudes of the truncation-error slopes [mm] (at least two, increasing)
@@ -163,3 +163,8 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 0.01
+      max_slope_deviation:
+        description: largest accepted |fitted slope - predicted power| before the stage fails [-]
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1

@@ -10,7 +10,7 @@ from camless.actuator.simulate import SweepSettings, sine_sweep
 from camless.artifacts import Data, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.compare import amplitude_convergence
-from camless.volterra.spectra import harmonic_spectra
+from camless.volterra.spectra import describe_tone, harmonic_spectra
 from camless.volterra.taylor import polynomial_system
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -27,7 +27,12 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     if not sim.valid.all():
         raise RuntimeError("convergence study: simulation invalid at small amplitude: "
                            + "; ".join(sim.problems()))
-    spec = harmonic_spectra(polynomial_system(model, N), f, amps)
+    spec = harmonic_spectra(polynomial_system(model, N + 2), f, amps, order=N, tail_check=True)
+    if not spec.reported.all():
+        bad = [f"A = {amps[k] * 1e3:g} mm, f = {f[i]:g} Hz: {describe_tone(spec, k, i)}"
+               for k, i in np.argwhere(~spec.reported)]
+        raise RuntimeError("convergence study: the series cannot be summed at "
+                           + "; ".join(bad) + " (choose smaller volterra.convergence amplitudes)")
     conv = amplitude_convergence(spec.Y_by_order, sim.Y, amps)
     rows = []
     for n in conv.orders:
@@ -37,7 +42,16 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                      np.array2string(s, precision=3), conv.expected[n - 1, m])
             rows += [[int(n), int(m), float(fi), float(si), int(conv.expected[n - 1, m])]
                      for fi, si in zip(f, s, strict=True)]
-    log.info("largest deviation of a slope from its prediction: %.3g", conv.max_deviation)
+    log.info("largest deviation of a slope from its prediction: %.3g (allowed %g)",
+             conv.max_deviation, cv["max_slope_deviation"])
+    if not conv.max_deviation <= cv["max_slope_deviation"]:
+        n, m, i = np.unravel_index(np.argmax(np.abs(conv.slope - conv.expected[..., None])),
+                                   conv.slope.shape)
+        raise RuntimeError(
+            f"convergence study: the order-{n + 1} error of harmonic {m} at {f[i]:g} Hz shrinks "
+            f"as A^{conv.slope[n, m, i]:.3f}, not A^{conv.expected[n, m]} (deviation "
+            f"{conv.max_deviation:.3g} > volterra.convergence.max_slope_deviation "
+            f"{cv['max_slope_deviation']:g}); the series or the simulation is not accurate enough")
     write_artifact(
         snakemake.output.h5, stage=snakemake.rule, params=science,
         code_sha256=snakemake.params.code,
@@ -50,7 +64,8 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
             "expected": Data(conv.expected, "1", "first omitted order of m's parity [N - 1, m]"),
             "error": Data(conv.error, "m", "|Y_model,N - Y_sim| [N - 1, m, amplitude, "
                           "frequency]"),
-            "max_deviation": Data(conv.max_deviation, "1", "max |slope - expected|"),
+            "max_deviation": Data(conv.max_deviation, "1", "max |slope - expected| (the stage "
+                                  "fails above max_slope_deviation)"),
         },
     )
     with open(snakemake.output.csv, "w", newline="") as fh:

@@ -49,7 +49,8 @@ def harmonic_errors(Y_by_order: np.ndarray, Y_sim: np.ndarray, model_valid: np.n
     Y_sim : ndarray of complex, shape (F, >= N + 1)
         Simulated harmonics at the same amplitude and frequencies.
     model_valid, sim_valid : ndarray of bool, shape (F,)
-        Tones inside the series' radius of convergence / with a valid simulated steady state.
+        Tones the series may be summed at (``HarmonicSpectra.reported``) / with a valid
+        simulated steady state.
 
     Returns
     -------

@@ -62,7 +62,8 @@ class HarmonicSpectra:
         where the tone is not reported.
     Y_by_order : ndarray of complex, shape (N, K, F, N + 1)
         Contribution ``Y_n`` of each order n = 1..N (so that partial sums over n give the
-        spectra truncated at lower orders).
+        spectra truncated at lower orders); not masked -- use :attr:`reported` or
+        :meth:`truncated`.
     radius_ratio : ndarray, shape (K, F)
         Linear estimate of the excursion relative to the radius of convergence (< 1 needed).
     tail_ratio : ndarray, shape (K, F)
@@ -143,6 +144,12 @@ def _state_terms(poly: PolynomialSystem, f: np.ndarray, U: np.ndarray,
     return X
 
 
+def _ratio(num: np.ndarray, den: np.ndarray) -> np.ndarray:
+    """``num / den`` with 0/0 = 0 (an order that vanishes with its predecessor) and x/0 = inf."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(den > 0, num / den, np.where(num > 0, np.inf, 0.0))
+
+
 def _waveform_extremes(X: np.ndarray, n_points: int = 128) -> tuple[np.ndarray, np.ndarray]:
     """Min and max over one period of ``X0/2 + sum_m Re(X_m e^{j m theta})`` for harmonic
     phasors ``X`` of shape (..., M + 1)."""
@@ -217,10 +224,9 @@ def harmonic_spectra(poly: PolynomialSystem, f_hz, amplitude, *, order: int | No
     tail = np.full(ratio.shape, np.nan)
     if tail_check:
         size = np.sqrt((np.abs(Yall) ** 2).sum(axis=-1))  # (N + 2, K, F), |Y_n|
-        with np.errstate(divide="ignore", invalid="ignore"):
-            tail = size[N + 1] / size[N - 1]
-            if N >= 2:
-                tail = np.maximum(tail, size[N] / size[N - 2])
+        tail = _ratio(size[N + 1], size[N - 1])
+        if N >= 2:
+            tail = np.maximum(tail, _ratio(size[N], size[N - 2]))
     # the order-N prediction of the physical state deviations
     Xsum = X[:N, :, :, :N + 1].sum(axis=0)  # (K, F, N + 1, n_states)
     xp_lo, _ = _waveform_extremes(Xsum[..., 0] * sc.state[0])

@@ -113,7 +113,9 @@ class PolynomialSystem:
         n = self.n
         used = np.zeros(n, dtype=bool)
         for k, Ak in enumerate(self.A[1:], start=2):
-            used |= np.any(Ak.reshape(n, n, n ** (k - 1)) != 0, axis=(0, 2))
+            nz = Ak.reshape((n,) + (n,) * k) != 0
+            for axis in range(1, k + 1):  # every Kronecker factor, symmetric or not
+                used |= np.any(nz, axis=tuple(a for a in range(k + 1) if a != axis))
         return np.flatnonzero(used)
 
     @cached_property

@@ -40,6 +40,10 @@ set-resources:
   volterra_spectra:
     runtime: 10
     mem_mb: 1000
+  volterra_convergence:
+    runtime: 10
+    mem_mb: 1000
+    cpus_per_task: 2
   # Engine strand: Cantera reference, least-squares calibration (tens of model runs), one job
   # per valve-timing study and per sensitivity batch (one maximum lift x every ramp).
   engine_reference:
