@@ -31,21 +31,21 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     log.info("single zone vs constant-property Cantera, max relative difference: %s", dev)
 
     window = tuple(cal_cfg["window_cad"])
-    cal = calibrate_cd_alpha(model, theta, art["variable/p_Pa"], art["variable/T_K"],
-                             art["variable/m_kg"], window_cad=window,
+    refs = (art["variable/p_Pa"], art["variable/T_K"], art["variable/m_kg"])
+    cal = calibrate_cd_alpha(model, theta, *refs, window_cad=window,
                              initial_guess=(cal_cfg["initial_Cd"], cal_cfg["initial_alpha"]),
                              options=opts)
     log.info("fitted Cd = %.5f +- %.5f, alpha = %.5f +- %.5f (reference %.3f, %.3f), %d evals",
              cal.Cd, cal.Cd_std, cal.alpha, cal.alpha_std, ref["Cd"], ref["alpha"],
              cal.n_evaluations)
     log.info("rms relative misfit before %s after %s", cal.rms_rel_initial, cal.rms_rel)
-    fits = [cal]
-    for w in cal_cfg["other_windows_cad"]:
-        fits.append(calibrate_cd_alpha(model, theta, art["variable/p_Pa"], art["variable/T_K"],
-                                       art["variable/m_kg"], window_cad=tuple(w),
-                                       initial_guess=(cal.Cd, cal.alpha), options=opts))
-        log.info("window %s CAD: Cd = %.5f, alpha = %.5f, rms misfit %s", fits[-1].window_cad,
-                 fits[-1].Cd, fits[-1].alpha, fits[-1].rms_rel)
+    # the same fit on the other windows, started from the main one
+    fits = [cal] + [calibrate_cd_alpha(model, theta, *refs, window_cad=tuple(w),
+                                       initial_guess=(cal.Cd, cal.alpha), options=opts)
+                    for w in cal_cfg["other_windows_cad"]]
+    for fit in fits[1:]:
+        log.info("window %s CAD: Cd = %.5f, alpha = %.5f, rms misfit %s", fit.window_cad,
+                 fit.Cd, fit.alpha, fit.rms_rel)
     fitted = simulate_single_zone(model.with_(Cd=cal.Cd, alpha=cal.alpha), theta, opts,
                                   case="calibrated")
     initial = simulate_single_zone(model.with_(Cd=cal.initial_guess[0],

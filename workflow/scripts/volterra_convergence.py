@@ -10,7 +10,7 @@ from camless.actuator.simulate import SweepSettings, sine_sweep
 from camless.artifacts import Data, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.compare import amplitude_convergence
-from camless.volterra.spectra import describe_tone, harmonic_spectra
+from camless.volterra.spectra import harmonic_spectra
 from camless.volterra.taylor import polynomial_system
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -29,10 +29,8 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                            + "; ".join(sim.problems()))
     spec = harmonic_spectra(polynomial_system(model, N + 2), f, amps, order=N, tail_check=True)
     if not spec.reported.all():
-        bad = [f"A = {amps[k] * 1e3:g} mm, f = {f[i]:g} Hz: {describe_tone(spec, k, i)}"
-               for k, i in np.argwhere(~spec.reported)]
-        raise RuntimeError("convergence study: the series cannot be summed at "
-                           + "; ".join(bad) + " (choose smaller volterra.convergence amplitudes)")
+        raise RuntimeError("convergence study: " + "; ".join(spec.problems())
+                           + " (choose smaller volterra.convergence amplitudes)")
     conv = amplitude_convergence(spec.Y_by_order, sim.Y, amps)
     rows = []
     for n in conv.orders:

@@ -10,7 +10,7 @@ import numpy as np
 from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, write_artifact
 from camless.runlog import stage_log
-from camless.volterra.spectra import describe_tone, harmonic_spectra
+from camless.volterra.spectra import harmonic_spectra
 from camless.volterra.taylor import polynomial_system
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -25,17 +25,13 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     # order N + 2 so that the tail check sees the two orders after the truncation
     spec = harmonic_spectra(polynomial_system(model, N + 2), f, amps, order=N, tail_check=True,
                             max_tail_ratio=sp["max_tail_ratio"])
-    problems = []
     for k, A in enumerate(amps):
-        bad = ~spec.reported[k]
         log.info("A = %.2f mm: %d of %d tones reported (max radius ratio %.3g, max tail ratio "
-                 "%.3g)", A * 1e3, int((~bad).sum()), f.size, spec.radius_ratio[k].max(),
-                 np.nanmax(spec.tail_ratio[k]))
-        for i in np.flatnonzero(bad):
-            msg = (f"A = {A * 1e3:.2f} mm, f = {f[i]:g} Hz: order-{N} series not summed: "
-                   f"{describe_tone(spec, k, i)}")
-            log.warning(msg)
-            problems.append(msg)
+                 "%.3g)", A * 1e3, int(spec.reported[k].sum()), f.size,
+                 spec.radius_ratio[k].max(), np.nanmax(spec.tail_ratio[k]))
+    problems = spec.problems()
+    for line in problems:
+        log.warning(line)
     write_artifact(
         snakemake.output[0], stage=snakemake.rule, params=science,
         code_sha256=snakemake.params.code,

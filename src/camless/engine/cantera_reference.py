@@ -84,7 +84,6 @@ __all__ = [
 _R_UNIVERSAL = ct.gas_constant / 1000.0  # J/(mol K)
 
 
-
 def constant_property_gas(R_J_per_kgK: float, gamma: float) -> ct.Solution:
     """A one-species ideal gas with constant c_p, molar mass 8.314/R and ratio ``gamma``."""
     w_kg_per_kmol = ct.gas_constant / R_J_per_kgK

@@ -103,6 +103,13 @@ class HarmonicSpectra:
         """Boolean (K, F): the series converges and its prediction stays in the valid region."""
         return self.converges & self.in_valid_region
 
+    def problems(self) -> list[str]:
+        """One line per tone that is not reported, with the reason (as
+        :meth:`camless.actuator.simulate.SweepResult.problems`)."""
+        return [f"A = {self.amplitude[k] * 1e3:.4g} mm, f = {self.f_hz[i]:.4g} Hz: order-"
+                f"{self.order} series not summed: {describe_tone(self, k, i)}"
+                for k, i in np.argwhere(~self.reported)]
+
     def truncated(self, order: int) -> np.ndarray:
         """``Y`` summed to order ``order <= N`` only, shape (K, F, N + 1); NaN where not
         reported."""
@@ -128,19 +135,26 @@ def radius_ratio(poly: PolynomialSystem, f_hz, amplitude) -> np.ndarray:
     return np.maximum(xs / poly.radius["x_s"], pc / poly.radius["p_c"])
 
 
+def _probes(f: np.ndarray, U: np.ndarray, n_max: int):
+    """The terms of (3.10) up to order ``n_max``: ``(n, m, tuples, weight)`` with harmonic
+    ``m = 2p - n``, the frequency tuples (F, n) of p probes at +f and n - p at -f, and the
+    weight ``binom(n, p) / 2^(n-1) U^p conj(U)^(n-p)`` per amplitude (K,)."""
+    for n in range(1, n_max + 1):
+        for p in range((n + 1) // 2, n + 1):
+            tup = np.concatenate([np.repeat(f[:, None], p, 1), np.repeat(-f[:, None], n - p, 1)],
+                                 axis=1)
+            weight = math.comb(n, p) / 2 ** (n - 1) * U**p * np.conj(U) ** (n - p)
+            yield n, 2 * p - n, tup, weight
+
+
 def _state_terms(poly: PolynomialSystem, f: np.ndarray, U: np.ndarray,
                  n_max: int) -> np.ndarray:
     """Scaled state phasors of each order's contribution, (3.10) applied to the state GFRFs:
     shape (n_max, K, F, n_max + 1, n_states), harmonic m = 2p - n of order n."""
     X = np.zeros((n_max, U.size, f.size, n_max + 1, poly.n), dtype=complex)
-    for n in range(1, n_max + 1):
-        for p in range((n + 1) // 2, n + 1):
-            m = 2 * p - n
-            tup = np.concatenate([np.repeat(f[:, None], p, 1), np.repeat(-f[:, None], n - p, 1)],
-                                 axis=1)
-            G = state_gfrf(poly, tup)  # (F, n_states)
-            weight = math.comb(n, p) / 2 ** (n - 1) * U**p * np.conj(U) ** (n - p)
-            X[n - 1, :, :, m, :] = weight[:, None, None] * G[None, :, :]
+    for n, m, tup, weight in _probes(f, U, n_max):
+        G = state_gfrf(poly, tup)  # (F, n_states)
+        X[n - 1, :, :, m, :] = weight[:, None, None] * G[None, :, :]
     return X
 
 
@@ -213,14 +227,10 @@ def harmonic_spectra(poly: PolynomialSystem, f_hz, amplitude, *, order: int | No
     X = _state_terms(poly, f, U, N + extra)
     Yall = (X @ poly.C) * sc.output  # (N + extra, K, F, N + extra + 1)
     Yn = Yall[:N, :, :, :N + 1].copy()
-    if kernel is not None:
-        for n in range(1, N + 1):
-            for p in range((n + 1) // 2, n + 1):
-                tup = np.concatenate([np.repeat(f[:, None], p, 1),
-                                      np.repeat(-f[:, None], n - p, 1)], axis=1)
-                H = np.array([kernel(t) for t in tup])
-                weight = math.comb(n, p) / 2 ** (n - 1) * U**p * np.conj(U) ** (n - p)
-                Yn[n - 1, :, :, 2 * p - n] = weight[:, None] * H[None, :] * sc.output
+    if kernel is not None:  # the same (3.10) with another GFRF method
+        for n, m, tup, weight in _probes(f, U, N):
+            H = np.array([kernel(t) for t in tup])
+            Yn[n - 1, :, :, m] = weight[:, None] * H[None, :] * sc.output
     tail = np.full(ratio.shape, np.nan)
     if tail_check:
         size = np.sqrt((np.abs(Yall) ** 2).sum(axis=-1))  # (N + 2, K, F), |Y_n|
