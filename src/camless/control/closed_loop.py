@@ -89,7 +89,7 @@ class ClosedLoopResult:
 
 @numba.njit(cache=True, error_model="numpy")
 def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
-          Phi, Gam, Cp, Lo, rot_k, has_int, wgrid, Kx, Kim,
+          Phi, Gam, Cp, Lo, rot_k, has_int, dc_gain, wgrid, Kx, Kim,
           y_out, ym_out, u_out, srange):
     n = Phi.shape[0]
     m = Kim.shape[1]
@@ -141,7 +141,7 @@ def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
         # ---- internal model: integrator + rotation blocks at k w (exact ZOH), (4.26)/(4.33)
         j0 = 0
         if has_int:
-            xim[0] += dt * e
+            xim[0] += dc_gain * dt * e
             j0 = 1
         for b in range(rot_k.size):
             wk = rot_k[b] * w
@@ -149,8 +149,8 @@ def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
             s = math.sin(wk * dt)
             a0 = xim[j0]
             a1 = xim[j0 + 1]
-            xim[j0] = c * a0 + s * a1 + (1.0 - c) / wk * e
-            xim[j0 + 1] = -s * a0 + c * a1 + s / wk * e
+            xim[j0] = c * a0 + s * a1 + (1.0 - c) * e
+            xim[j0 + 1] = -s * a0 + c * a1 + s * e
             j0 += 2
         # ---- observer driven by -e (unity feedback)
         yh = 0.0
@@ -191,6 +191,7 @@ def _controller_arrays(ctrl: Controller):
     return (np.ascontiguousarray(ctrl.Phi), np.ascontiguousarray(ctrl.Gamma[:, 0]),
             np.ascontiguousarray(ctrl.C[0]), np.ascontiguousarray(ctrl.L),
             np.array(im.rotations, dtype=np.float64), bool(im.has_integrator),
+            float(im.dc_gain_per_s),
             np.ascontiguousarray(ctrl.omega_grid, dtype=np.float64),
             np.ascontiguousarray(ctrl.K_x), np.ascontiguousarray(ctrl.K_im))
 

@@ -5,12 +5,14 @@ high-order one has a pole at every n-fold sum ``omega_k1 + ... + omega_kn`` of t
 frequencies ``{0, +-omega_1}`` for ``n <= N`` (4.26), i.e. at ``0, +-j omega_1, ..., +-j N omega_1``.
 Each harmonic ``k`` is one rotation block
 
-    A_k = [[0, k w], [-k w, 0]],  B_k = [0, 1]^T,
+    A_k = [[0, k w], [-k w, 0]],  B_k = [0, k w]^T,
 
-and the DC pole is an integrator.  Discretization is exact per block (zero-order hold)::
+(the input scaled by ``k w`` so that every block's state is in the error's unit, which keeps the
+LMIs of :mod:`camless.control.lmi` well conditioned), and the DC pole is an integrator
+``x' = w_dc e``.  Discretization is exact per block (zero-order hold)::
 
     Phi_k = [[cos kwT, sin kwT], [-sin kwT, cos kwT]],
-    Gam_k = [(1 - cos kwT) / (k w), sin(kwT) / (k w)]^T,
+    Gam_k = [1 - cos kwT, sin kwT]^T,
 
 so the discrete poles are exactly ``exp(+-j k w T)`` on the unit circle.  The internal model is
 never formed as one characteristic polynomial: at 10 kHz and high order its roots are
@@ -63,9 +65,12 @@ class InternalModel:
     multiples : tuple of int
         Harmonic multiples ``k`` of ``omega_1`` (0 = integrator), e.g. ``(0, 1)`` (low order)
         or ``(0, 1, ..., N)`` (high order, (4.26)).
+    dc_gain_per_s : float
+        Input gain ``w_dc`` of the integrator [1/s] (a state scaling, no effect on the poles).
     """
 
     multiples: tuple[int, ...]
+    dc_gain_per_s: float = 2 * math.pi * 10.0
 
     def __post_init__(self) -> None:
         m = tuple(int(k) for k in self.multiples)
@@ -74,14 +79,14 @@ class InternalModel:
         object.__setattr__(self, "multiples", tuple(sorted(m)))
 
     @classmethod
-    def low_order(cls) -> InternalModel:
+    def low_order(cls, **kw) -> InternalModel:
         """The exosystem's own poles ``{0, +-j omega_1}`` (sec. 4.3.3)."""
-        return cls((0, 1))
+        return cls((0, 1), **kw)
 
     @classmethod
-    def high_order(cls, order: int) -> InternalModel:
+    def high_order(cls, order: int, **kw) -> InternalModel:
         """Poles at every n-fold sum of ``{0, +-omega_1}``, ``n <= order`` (4.26)."""
-        return cls(nfold_sum_multiples((1,), order))
+        return cls(nfold_sum_multiples((1,), order), **kw)
 
     @property
     def has_integrator(self) -> bool:
@@ -102,13 +107,13 @@ class InternalModel:
         B = np.zeros((n, 1))
         j = 0
         if self.has_integrator:
-            B[0, 0] = 1.0
+            B[0, 0] = self.dc_gain_per_s
             j = 1
         for k in self.rotations:
             w = k * omega_rad_s
             A[j, j + 1] = w
             A[j + 1, j] = -w
-            B[j + 1, 0] = 1.0
+            B[j + 1, 0] = w
             j += 2
         return A, B
 
@@ -120,14 +125,14 @@ class InternalModel:
         j = 0
         if self.has_integrator:
             Phi[0, 0] = 1.0
-            Gam[0, 0] = dt_s
+            Gam[0, 0] = self.dc_gain_per_s * dt_s
             j = 1
         for k in self.rotations:
             w = k * omega_rad_s
             c, s = math.cos(w * dt_s), math.sin(w * dt_s)
             Phi[j:j + 2, j:j + 2] = [[c, s], [-s, c]]
-            Gam[j, 0] = (1.0 - c) / w
-            Gam[j + 1, 0] = s / w
+            Gam[j, 0] = 1.0 - c
+            Gam[j + 1, 0] = s
             j += 2
         return Phi, Gam
 
