@@ -5,6 +5,7 @@ checks that a forced rerun gives byte-identical artifacts, and that editing one 
 reruns exactly the rules whose scripts import it.
 """
 
+import csv
 import hashlib
 import re
 import shutil
@@ -15,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from camless.artifacts import read_artifact
+from camless.claims import COLUMNS
 
 REPO = Path(__file__).resolve().parents[2]
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
@@ -63,10 +65,11 @@ def test_smoke_outputs_and_report(smoke):
     h1 = read_artifact(results / "actuator/h1.h5", stage="actuator_h1", require=["f", "H1"])
     assert h1["f"].size == 199  # config/smoke.yaml size, not the full grid
     assert h1.units["f"] == "Hz"
-    claims = (results / "claims.csv").read_text().splitlines()
-    assert claims[0] == "claim,thesis_ref,thesis_value,reproduced_value,unit,tolerance,verdict"
-    row = next(r for r in claims if r.startswith("h1_resonance_frequency,"))
-    assert row.endswith(",reproduced")
+    with open(results / "claims.csv", newline="") as fh:
+        claims = list(csv.DictReader(fh))
+    assert tuple(claims[0]) == COLUMNS
+    row = next(r for r in claims if r["claim"] == "h1_resonance_frequency")
+    assert (row["verdict"], row["kind"]) == ("reproduced", "by construction")
     for log in ("actuator/linearization.log", "actuator/h1.log"):
         assert "finished" in (results / "logs" / log).read_text()
     assert (results / "benchmarks/actuator/h1.tsv").is_file()

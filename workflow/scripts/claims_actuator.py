@@ -1,7 +1,8 @@
 """Actuator claims computed from the artifacts -> results/actuator/claims.h5."""
 
 from camless.actuator.claims import h1_resonance_claims
-from camless.artifacts import Data, read_artifact, write_artifact
+from camless.artifacts import read_artifact, write_artifact
+from camless.claims import claims_data
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -14,9 +15,5 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         stage=snakemake.rule,
         params={"inputs": {"h1": h1.attrs["params_sha256"]}},
         code_sha256=snakemake.params.code,
-        data={
-            "claim": Data(list(values), "", "claim ids"),
-            "value": Data([values[k] for k in values], "", "reproduced values (units in the "
-                          "thesis_claims.csv of the strand)"),
-        },
+        data=claims_data(values),
     )

@@ -1,6 +1,7 @@
 """Engine claims computed from the artifacts -> results/engine/claims.h5."""
 
-from camless.artifacts import Data, read_artifact, write_artifact
+from camless.artifacts import read_artifact, write_artifact
+from camless.claims import claims_data
 from camless.engine.claims import (
     eta_monotone_claim,
     eta_unmixed_temperature_claim,
@@ -32,8 +33,13 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     claims = [onset, eta_monotone_claim(sweep["eta"], sweep["mixing_degree"]),
               eta_unmixed_temperature_claim(sweep["T2_K"])]
     claims += study_claims(labels, *(cols[k] for k in cols))
+    # mixed_zone_onset is judged by its angle (=±); the others are yes/no statements whose
+    # value is the measured quantity behind them
+    holds = {}
     for c in claims:
-        values[c.claim_id] = c.value if c.claim_id == "mixed_zone_onset" else float(c.holds)
+        values[c.claim_id] = c.value
+        if c.claim_id != "mixed_zone_onset":
+            holds[c.claim_id] = c.holds
         log.info("%s: %s = %.6g %s (holds: %s)", c.claim_id, c.quantity, c.value, c.unit,
                  c.holds)
     write_artifact(
@@ -41,9 +47,5 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         params={"inputs": {"calibration": cal.attrs["params_sha256"],
                            "eta_sweep": sweep.attrs["params_sha256"]}},
         code_sha256=snakemake.params.code,
-        data={
-            "claim": Data(list(values), "", "claim ids"),
-            "value": Data([values[k] for k in values], "", "reproduced values (units in "
-                          "data/engine/thesis_claims.csv; booleans 1/0)"),
-        },
+        data=claims_data(values, holds),
     )

@@ -3,6 +3,7 @@
 import numpy as np
 
 from camless.artifacts import Data, read_artifact, write_artifact
+from camless.claims import claims_data
 from camless.runlog import stage_log
 from camless.volterra.claims import (
     correspondence_claims,
@@ -10,6 +11,7 @@ from camless.volterra.claims import (
     h2_peak_claims,
     h3_peak_claims,
     harmonic_peak_claims,
+    normalized_fundamental_ratio,
 )
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -36,8 +38,15 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         f_res)
     v_mod, used_mod, norm_mod = fundamental_amplitude_claims(
         spec["f"], spec["amplitude"], spec["Y"], spec["reported"], f_res)
-    values["fundamental_falls_with_amplitude_sim"] = v_sim
-    values["fundamental_falls_with_amplitude_model"] = v_mod
+    # yes/no claims: the value is the measured quantity, |Y1|/A at the largest compared
+    # amplitude over |Y1|/A at the smallest; holds when |Y1|/A falls strictly
+    holds = {}
+    for name, v, norm, used in (("sim", v_sim, norm_sim, used_sim),
+                                ("model", v_mod, norm_mod, used_mod)):
+        cid = f"fundamental_falls_with_amplitude_{name}"
+        values[cid] = normalized_fundamental_ratio(norm, used)
+        if not np.isnan(v):
+            holds[cid] = bool(v == 1.0)
     for name, norm, used in (("simulation", norm_sim, used_sim), ("model", norm_mod, used_mod)):
         log.info("|Y1|/A at %.2f Hz (%s): %s; amplitudes compared: %s", f_res, name,
                  np.array2string(norm, precision=4), np.array2string(amps[used] * 1e3))
@@ -56,9 +65,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                            "sweeps": [s.attrs["params_sha256"] for s in sims]}},
         code_sha256=snakemake.params.code,
         data={
-            "claim": Data(list(values), "", "claim ids (data/volterra/thesis_claims.csv)"),
-            "value": Data([values[c] for c in values], "", "reproduced values (units in "
-                          "data/volterra/thesis_claims.csv)"),
+            **claims_data(values, holds),
             "fig_3_7/f_resonance": Data(f_res, "Hz", "grid argmax of |H1|"),
             "fig_3_7/normalized_sim": Data(norm_sim, "1", "|Y1|/A at resonance, simulation"),
             "fig_3_7/normalized_model": Data(norm_mod, "1", "|Y1|/A at resonance, model"),

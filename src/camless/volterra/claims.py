@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["correspondence_claims", "fundamental_amplitude_claims", "h2_peak_claims",
-           "h3_peak_claims", "harmonic_peak_claims"]
+           "h3_peak_claims", "harmonic_peak_claims", "normalized_fundamental_ratio"]
 
 
 def _grid_peak(f1_hz, f2_hz, values, prefix: str) -> dict[str, float]:
@@ -132,3 +132,13 @@ def fundamental_amplitude_claims(f_hz, amplitude, Y, valid, f_resonance_hz):
         return float("nan"), used, normalized
     x = normalized[used]
     return float(np.all(np.diff(x) < 0)), used, normalized
+
+
+def normalized_fundamental_ratio(normalized, used) -> float:
+    """``|Y1|/A`` at the largest compared amplitude over that at the smallest (Fig. 3.7).
+
+    The measured quantity behind "the normalized fundamental becomes smaller as A grows": below
+    1 when it falls.  NaN if fewer than two amplitudes were compared.
+    """
+    x = np.asarray(normalized, dtype=float)[np.asarray(used, bool)]
+    return float(x[-1] / x[0]) if x.size >= 2 else float("nan")
