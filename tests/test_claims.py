@@ -152,7 +152,8 @@ def test_one_peak_frequency_rule_across_strands(repo):
     """Every peak-frequency claim of every strand uses camless.claims.peak_frequency_tolerance."""
     peaks = [c for f in sorted(repo.glob("data/*/thesis_claims.csv"))
              for c in load_thesis_claims(f)
-             if ("peak" in c.claim or "resonance" in c.claim) and c.unit == "Hz" and c.comparison == "=±"]
+             if ("peak" in c.claim or "resonance" in c.claim)
+             and c.unit == "Hz" and c.comparison == "=±"]
     assert peaks
     for c in peaks:
         assert c.tolerance == pytest.approx(peak_frequency_tolerance(c.thesis_value)), c.claim

@@ -325,7 +325,7 @@ def claims_data(values: Mapping[str, float], holds: Mapping[str, bool] | None = 
 
 
 def read_claims(artifact) -> tuple[dict[str, float], dict[str, int]]:
-    """``(values, holds)`` from a strand's claims artifact (a :class:`camless.artifacts.Artifact`)."""
+    """``(values, holds)`` of a strand's claims artifact (:class:`camless.artifacts.Artifact`)."""
     ids = [str(c) for c in artifact["claim"].tolist()]
     values = dict(zip(ids, (float(v) for v in artifact["value"].tolist()), strict=True))
     if "holds" in artifact.data:
