@@ -222,3 +222,77 @@ volterra:
     steady_tol: 1.0e-12
     # Chosen: the stage fails if any slope is further than this from its predicted power.
     max_slope_deviation: 0.05
+
+control:
+  # Internal-model tracking control of the actuator, thesis chapter 4 (eqs. 4.1-4.33).  Plant:
+  # the inner-loop-stabilized actuator of the `actuator:` section (input r - x_peq, output
+  # x_p - x_peq), orifice sharpness from `volterra.k_tanh_per_m`.
+  # Design model: `analytic` (linearization of (3.31)-(3.36)) or `identified` (c1 G(s) of the
+  # identification strand, sec. 3.4).  Chosen: analytic, because the identified model had not
+  # landed when this strand was built.
+  design_model: analytic
+  # Orifice of the "simulation" plant.  Chosen: the smooth orifice (3.30), the plant whose GFRFs
+  # (3.44)-(3.47) predict the error spectrum (4.16); `sharp` (3.26) is allowed.
+  orifice: tanh
+  # Controller sample rate: 10 kHz (chosen; the thesis's xPC target rate is not given).
+  sample_rate_Hz: 10000.0
+  # RK4 steps of the plant per control sample, per orifice.  Chosen: 2 (20 kHz) for the smooth
+  # orifice, 8 (80 kHz) for the sharp one, the rates the Volterra sine sweep found accurate.
+  plant_substeps:
+    tanh: 2
+    sharp: 8
+  reference:
+    # (4.28) r = gamma_0 + gamma_1 cos(theta + psi_1).  Chosen: gamma_0 = 2 mm = x_peq (the
+    # "positive offset" of Fig. 4.3 about which the valve swings) and gamma_1 = 1 mm: the piston
+    # stays in 1..3 mm, the plant input stays near 1 mm, inside the valid region (the 1.75 mm
+    # tones near resonance of Fig. 3.7 leave it); psi_1 = -pi/2 so that r(0) = x_peq (no step).
+    offset_mm: 2.0
+    amplitude_mm: 1.0
+    phase_rad: -1.5707963267948966
+    # Sec. 4.3.3: omega_1 fixed at 10 Hz.  Chosen: 5 s run, errors judged over the last 2 s.
+    stationary: {f_start_Hz: 10.0, rate_Hz_per_s: 0.0, duration_s: 5.0, evaluate_after_s: 3.0}
+    # Sec. 4.4.2: omega_1 rises linearly from 5 to 20 Hz at 1 Hz/s (15 s).  Chosen: errors
+    # judged after 2 s (the slowest designed decay is 15 1/s).
+    nonstationary: {f_start_Hz: 5.0, rate_Hz_per_s: 1.0, duration_s: 15.0, evaluate_after_s: 2.0}
+  stabilizer:
+    # Pole placement (sec. 4.3.3): the design model's poles stay, each internal-model pole
+    # j k w moves to -im_decay + j k w.  Chosen: 20 1/s (IM transients settle in ~0.25 s); the
+    # observer's poles get real parts <= -200 1/s.  Reductions depend on these (report them).
+    im_decay_per_s: 20.0
+    observer_decay_per_s: 200.0
+  # Order N of the high-order internal models (4.26)/(4.33): harmonics 0..N.  Chosen: 4, the
+  # Volterra order of chapter 3.
+  high_order_N: 4
+  # Sweep of N for the claim "the reduction grows with N" (stationary, simulation plant).
+  order_sweep_N: [1, 2, 3, 4, 5, 6]
+  scheduling:
+    # LMI gain scheduling (sec. 4.4.1): grid of speeds over the nonstationary range.
+    # Chosen: 7 points (2.5 Hz apart), decay rate 15 1/s (below the 31 1/s of the lightly damped
+    # hydraulic mode), 4 check speeds inside each interval, bound 0.5 x 15 1/s.
+    n_grid: 7
+    sigma_per_s: 15.0
+    n_between: 4
+    check_fraction: 0.5
+  repetitive:
+    # (4.27) for the 10 Hz reference (L = 1000 samples).  Chosen: K_r = 0.5, zero-phase
+    # binomial Q with a 100 Hz cutoff (peaks at 0..40 Hz shrink with frequency, Fig. 4.3).
+    gain: 0.5
+    q_cutoff_Hz: 100.0
+  analysis:
+    # Frequency grid of margins and |F1| (4.21): up to just below Nyquist (size).
+    f_max_Hz: 4990.0
+    n_frequencies: 20000
+    # Bode plot of Fig. 4.3 (size; 0.01 Hz resolves the RC peaks).
+    bode_f_max_Hz: 50.0
+    bode_n_frequencies: 5001
+  spectra:
+    # DFT/STFT axes of Figs. 4.4-4.9.  STFT (4.11): Gaussian window a(t) = exp(-t^2/(2 s^2)),
+    # chosen s = 0.1 s (frequency resolution ~1.6 Hz, while omega_1 moves 0.1 Hz within s).
+    f_max_Hz: 100.0
+    stft_width_s: 0.1
+    stft_times_s: [3.0, 6.0, 9.0, 12.0]
+    n_stft_frequencies: 401
+  error_gfrf:
+    # Predicted error spectrum (4.16)-(4.17) from F1..F3 (4.21)-(4.24) at harmonics 0..4.
+    order: 3
+    n_harmonics: 4

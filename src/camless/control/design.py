@@ -262,3 +262,76 @@ def margins(f_hz, L) -> Margins:
         if ph < pm:
             pm, pm_f = ph, f[k] + t * (f[k + 1] - f[k])
     return Margins(float(gm), float(gm_f), float(pm), float(pm_f), float(S[i]), float(f[i]))
+
+
+def controller_data(ctrl: Controller, prefix: str = "controller/") -> dict:
+    """The controller's matrices as :class:`camless.artifacts.Data` (``prefix`` + name)."""
+    from camless.artifacts import Data
+
+    im = ctrl.internal_model
+    d = {
+        "name": Data(ctrl.name, "", "design name"),
+        "dt": Data(ctrl.dt_s, "s", "controller sample time"),
+        "omega_grid": Data(ctrl.omega_grid, "rad/s", "speeds of the gains (1: time invariant)"),
+        "K_x": Data(ctrl.K_x, "mm per scaled state", "state feedback on the observer state"),
+        "K_im": Data(ctrl.K_im, "1", "state feedback on the internal-model state"),
+        "L": Data(ctrl.L, "scaled state per mm", "observer gain"),
+        "Phi": Data(ctrl.Phi, "1", "design model ZOH Phi (observer)"),
+        "Gamma": Data(ctrl.Gamma, "scaled state per mm", "design model ZOH Gamma"),
+        "C": Data(ctrl.C, "mm per scaled state", "design model output row"),
+        "im_multiples": Data(np.array(im.multiples), "1",
+                             "internal-model harmonics k of omega_1 (0: integrator), (4.26)"),
+        "im_dc_gain": Data(im.dc_gain_per_s, "1/s", "integrator input gain"),
+        "design_model": Data(ctrl.design_model, "", "design model name:sha256"),
+    }
+    for k, v in ctrl.parameters.items():
+        arr = np.asarray(v)
+        d[f"parameters/{k}"] = Data(v if arr.dtype.kind in "biufcUS" else str(v),
+                                    "1/s" if "per_s" in k or "poles" in k else "", k)
+    return {prefix + k: v for k, v in d.items()}
+
+
+def controller_from_artifact(art, prefix: str = "controller/") -> Controller:
+    """Rebuild a :class:`Controller` from an artifact written with :func:`controller_data`."""
+    g = lambda k: art[prefix + k]  # noqa: E731
+    im = InternalModel(tuple(int(k) for k in np.atleast_1d(g("im_multiples"))),
+                       float(g("im_dc_gain")))
+    name = g("name")
+    return Controller(
+        name=name.decode() if isinstance(name, bytes) else str(name), internal_model=im,
+        dt_s=float(g("dt")), omega_grid=np.atleast_1d(g("omega_grid")).astype(float),
+        K_x=np.atleast_2d(g("K_x")), K_im=np.atleast_2d(g("K_im")), L=np.asarray(g("L")),
+        Phi=np.asarray(g("Phi")), Gamma=np.asarray(g("Gamma")), C=np.asarray(g("C")),
+        design_model=str(g("design_model")))
+
+
+def analyse(ctrl: Controller, Phi_p, Gamma_p, C_p, f_hz) -> dict:
+    """Closed-loop eigenvalues, margins and ``|F1|`` at every grid speed on a linear plant.
+
+    Returns a dict of arrays: ``eigenvalues`` (G, n), ``spectral_radius`` (G,),
+    ``gain_margin_db``, ``phase_margin_deg``, ``peak_f1``, ``peak_f1_hz`` (G,), ``F1`` (G, F).
+
+    Raises
+    ------
+    DesignError
+        If the sampled-data loop is not stable at some grid speed.
+    """
+    out: dict[str, list] = {k: [] for k in ("eigenvalues", "spectral_radius", "gain_margin_db",
+                                            "gain_margin_hz", "phase_margin_deg",
+                                            "phase_margin_hz", "peak_f1", "peak_f1_hz", "F1")}
+    for w in ctrl.omega_grid:
+        ev = closed_loop_eigenvalues(ctrl, w, Phi_p, Gamma_p, C_p)
+        rho = float(np.max(np.abs(ev)))
+        if not rho < 1.0:
+            raise DesignError(f"{ctrl.name}: sampled-data closed loop unstable at "
+                              f"{w / (2 * np.pi):.3f} Hz (spectral radius {rho:.9f})")
+        with np.errstate(divide="ignore"):
+            L = loop_response(ctrl, w, Phi_p, Gamma_p, C_p, f_hz)
+            mg = margins(f_hz, L)
+        out["eigenvalues"].append(ev[np.argsort(-np.abs(ev))])
+        out["spectral_radius"].append(rho)
+        for k in ("gain_margin_db", "gain_margin_hz", "phase_margin_deg", "phase_margin_hz",
+                  "peak_f1", "peak_f1_hz"):
+            out[k].append(getattr(mg, k))
+        out["F1"].append(1.0 / (1.0 + L))
+    return {k: np.array(v) for k, v in out.items()}

@@ -1,0 +1,113 @@
+"""The chapter-4 cases from config-style settings: plant, references, designs, evaluation.
+
+Shared by the workflow scripts, the tests and the benchmark so that each builds the same objects.
+Settings are the ``control:`` section of config.yaml (units in the key names).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from camless.actuator.linear import linearize
+from camless.actuator.nonlinear import NonlinearActuator
+from camless.control.design import Controller, pole_placement_design
+from camless.control.design_model import DesignModel, analytic_design_model
+from camless.control.exosystem import Reference
+from camless.control.internal_model import InternalModel
+from camless.control.lmi import DecayCheck, lmi_design
+from camless.control.repetitive import RepetitiveController, repetitive_design
+
+__all__ = ["DESIGNS", "STATIONARY", "TIME_VARYING", "TrackingMetrics", "design", "metrics",
+           "plant_linear", "reduction", "reference", "scheduling_grid"]
+
+#: stored designs: stationary (pole placement at the 10 Hz reference), RC, time varying (LMIs)
+STATIONARY = ("low_order", "high_order")
+TIME_VARYING = ("tv_low_order", "tv_high_order")
+DESIGNS = (*STATIONARY, "repetitive", *TIME_VARYING)
+
+
+def reference(settings: Mapping[str, Any], case: str) -> Reference:
+    """Reference (4.28) of ``case`` (``stationary`` / ``nonstationary``)."""
+    r = settings["reference"]
+    c = r[case]
+    return Reference(offset_m=r["offset_mm"] * 1e-3, amplitude_m=r["amplitude_mm"] * 1e-3,
+                     f_start_hz=c["f_start_Hz"], rate_hz_per_s=c["rate_Hz_per_s"],
+                     duration_s=c["duration_s"], phase_rad=r["phase_rad"])
+
+
+def scheduling_grid(settings: Mapping[str, Any]) -> np.ndarray:
+    """LMI grid speeds [rad/s]: ``n_grid`` points over the nonstationary reference's range."""
+    ref = reference(settings, "nonstationary")
+    f = ref.frequency_hz(np.array([0.0, ref.duration_s]))
+    return 2 * np.pi * np.linspace(f.min(), f.max(), settings["scheduling"]["n_grid"])
+
+
+def plant_linear(model: NonlinearActuator, dt_s: float):
+    """ZOH of the plant's own linearization (mm units): where eigenvalues/margins are judged."""
+    lin = analytic_design_model(linearize(model.params, model.loop))
+    Phi, Gam = lin.discrete(dt_s)
+    return Phi, Gam, lin.C
+
+
+def design(name: str, dmodel: DesignModel, settings: Mapping[str, Any], *,
+           order: int | None = None) -> tuple[Controller | RepetitiveController,
+                                              DecayCheck | None]:
+    """Build one design of :data:`DESIGNS` (``order`` overrides ``high_order_N``).
+
+    Raises
+    ------
+    camless.control.design.DesignError
+        Infeasible LMIs / failed pole placement / bad RC settings.
+    """
+    dt = 1.0 / settings["sample_rate_Hz"]
+    N = settings["high_order_N"] if order is None else order
+    st = settings["stabilizer"]
+    w_stat = 2 * np.pi * settings["reference"]["stationary"]["f_start_Hz"]
+    im = InternalModel.low_order() if name.endswith("low_order") else InternalModel.high_order(N)
+    if name in STATIONARY:
+        return pole_placement_design(dmodel, im, w_stat, dt, st["im_decay_per_s"],
+                                     st["observer_decay_per_s"], name), None
+    if name == "repetitive":
+        rc = settings["repetitive"]
+        return repetitive_design(dmodel, dt, 2 * np.pi / w_stat, rc["gain"],
+                                 rc["q_cutoff_Hz"]), None
+    if name in TIME_VARYING:
+        sc = settings["scheduling"]
+        return lmi_design(dmodel, im, scheduling_grid(settings), dt, sc["sigma_per_s"],
+                          st["observer_decay_per_s"], name, n_between=sc["n_between"],
+                          check_fraction=sc["check_fraction"])
+    raise ValueError(f"unknown design {name!r}; known: {DESIGNS}")
+
+
+@dataclass(frozen=True)
+class TrackingMetrics:
+    """Tracking error after the transient.
+
+    Attributes
+    ----------
+    max_error_m, rms_error_m : float
+        ``max |e|`` and ``sqrt(mean e^2)`` for ``t >= evaluate_after_s`` [m].
+    max_input_m : float
+        ``max |u|`` over the same window [m].
+    """
+
+    max_error_m: float
+    rms_error_m: float
+    max_input_m: float
+
+
+def metrics(t, e, u, evaluate_after_s: float) -> TrackingMetrics:
+    """:class:`TrackingMetrics` over ``t >= evaluate_after_s``."""
+    sel = np.asarray(t) >= evaluate_after_s
+    e = np.asarray(e)[sel]
+    return TrackingMetrics(float(np.max(np.abs(e))), float(np.sqrt(np.mean(e**2))),
+                           float(np.max(np.abs(np.asarray(u)[sel]))))
+
+
+def reduction(low: float, high: float) -> float:
+    """Reduction of an error measure by the high-order design [%]: ``100 (1 - high / low)``."""
+    return 100.0 * (1.0 - high / low)
