@@ -249,10 +249,11 @@ control:
     offset_mm: 2.0
     amplitude_mm: 1.0
     phase_rad: -1.5707963267948966
-    # Sec. 4.3.3: omega_1 fixed at 10 Hz.  Chosen: 5 s run, errors judged over the last 2 s.
-    stationary: {f_start_Hz: 10.0, rate_Hz_per_s: 0.0, duration_s: 5.0, evaluate_after_s: 3.0}
+    # Sec. 4.3.3: omega_1 fixed at 10 Hz.  Chosen: 5 s run, errors judged after 1 s (the
+    # internal-model poles decay at 20 1/s: e^-20 of the transient is left).
+    stationary: {f_start_Hz: 10.0, rate_Hz_per_s: 0.0, duration_s: 5.0, evaluate_after_s: 1.0}
     # Sec. 4.4.2: omega_1 rises linearly from 5 to 20 Hz at 1 Hz/s (15 s).  Chosen: errors
-    # judged after 2 s (the slowest designed decay is 15 1/s).
+    # judged after 2 s (the slowest designed decay is 15 1/s: e^-30 left).
     nonstationary: {f_start_Hz: 5.0, rate_Hz_per_s: 1.0, duration_s: 15.0, evaluate_after_s: 2.0}
   stabilizer:
     # Pole placement (sec. 4.3.3): the design model's poles stay, each internal-model pole
@@ -263,8 +264,8 @@ control:
   # Order N of the high-order internal models (4.26)/(4.33): harmonics 0..N.  Chosen: 4, the
   # Volterra order of chapter 3.
   high_order_N: 4
-  # Sweep of N for the claim "the reduction grows with N" (stationary, simulation plant).
-  order_sweep_N: [1, 2, 3, 4, 5, 6]
+  # Sweep N = 1..order_sweep_n_max for the claim "the reduction grows with N" (simulation).
+  order_sweep_n_max: 6
   scheduling:
     # LMI gain scheduling (sec. 4.4.1): grid of speeds over the nonstationary range.
     # Chosen: 7 points (2.5 Hz apart), decay rate 15 1/s (below the 31 1/s of the lightly damped
@@ -288,9 +289,10 @@ control:
   spectra:
     # DFT/STFT axes of Figs. 4.4-4.9.  STFT (4.11): Gaussian window a(t) = exp(-t^2/(2 s^2)),
     # chosen s = 0.1 s (frequency resolution ~1.6 Hz, while omega_1 moves 0.1 Hz within s).
+    # Window centres: n_stft_times evenly inside [evaluate_after_s + 4 s, duration - 4 s].
     f_max_Hz: 100.0
     stft_width_s: 0.1
-    stft_times_s: [3.0, 6.0, 9.0, 12.0]
+    n_stft_times: 4
     n_stft_frequencies: 401
   error_gfrf:
     # Predicted error spectrum (4.16)-(4.17) from F1..F3 (4.21)-(4.24) at harmonics 0..4.

@@ -51,12 +51,12 @@ def gaussian_window(t, width_s: float) -> np.ndarray:
     return np.exp(-0.5 * (t / width_s) ** 2)
 
 
-def stft(x, dt_s: float, times_s, f_hz, width_s: float, *, reach: float = 4.0) -> np.ndarray:
+def stft(x, dt_s: float, times_s, f_hz, width_s: float, *, reach: float = 6.0) -> np.ndarray:
     """Short-time Fourier transform (4.11) with a Gaussian window, as amplitudes.
 
     ``Y(t, f) = sum_n x_n a(t - t_n) exp(-j 2 pi f t_n) dt``, normalized by ``int a = width
     sqrt(2 pi)`` and doubled (not at DC), so that a stationary ``a cos(2 pi f t)`` reads ``a`` at
-    ``f``.  The window is cut at ``reach * width`` (``a < 3.4e-4`` beyond 4 widths).
+    ``f``.  The window is cut at ``reach * width`` (``a < 1.6e-8`` beyond 6 widths).
 
     Parameters
     ----------

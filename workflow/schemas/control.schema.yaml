@@ -6,17 +6,7 @@ description: >
 type: object
 additionalProperties: false
 required: [design_model, orifice, sample_rate_Hz, plant_substeps, reference, stabilizer,
-           high_order_N, order_sweep_N, scheduling, repetitive, analysis, spectra, error_gfrf]
-$defs:
-  case:
-    type: object
-    additionalProperties: false
-    required: [f_start_Hz, rate_Hz_per_s, duration_s, evaluate_after_s]
-    properties:
-      f_start_Hz: {description: "omega_1(0) / (2 pi) of (4.28) [Hz]", type: number, exclusiveMinimum: 0, maximum: 200}
-      rate_Hz_per_s: {description: "d omega_1/dt / (2 pi) [Hz/s]; 0 = stationary", type: number, minimum: -100, maximum: 100}
-      duration_s: {description: "length of the closed-loop run [s] (size)", type: number, exclusiveMinimum: 0, maximum: 60}
-      evaluate_after_s: {description: "errors are judged after this time (end of the transient) [s]", type: number, minimum: 0, maximum: 60}
+           high_order_N, order_sweep_n_max, scheduling, repetitive, analysis, spectra, error_gfrf]
 properties:
   design_model:
     description: linear model the controllers are designed on (analytic linearization or identified c1 G(s))
@@ -44,8 +34,26 @@ properties:
       offset_mm: {description: "gamma_0 of (4.28), absolute valve lift [mm]", type: number, exclusiveMinimum: 0, maximum: 4}
       amplitude_mm: {description: "gamma_1 of (4.28) [mm]", type: number, exclusiveMinimum: 0, maximum: 2}
       phase_rad: {description: "psi_1 of (4.28) [rad]", type: number, minimum: -7, maximum: 7}
-      stationary: {$ref: "#/$defs/case"}
-      nonstationary: {$ref: "#/$defs/case"}
+      stationary:
+        description: stationary reference of sec. 4.3.3
+        type: object
+        additionalProperties: false
+        required: [f_start_Hz, rate_Hz_per_s, duration_s, evaluate_after_s]
+        properties:
+          f_start_Hz: {description: "omega_1(0) / (2 pi) of (4.28) [Hz]", type: number, exclusiveMinimum: 0, maximum: 200}
+          rate_Hz_per_s: {description: "d omega_1/dt / (2 pi) [Hz/s]; 0 = stationary", type: number, minimum: -100, maximum: 100}
+          duration_s: {description: "length of the closed-loop run [s] (size)", type: number, exclusiveMinimum: 0, maximum: 60}
+          evaluate_after_s: {description: "errors are judged after this time (end of the transient) [s]", type: number, minimum: 0, maximum: 60}
+      nonstationary:
+        description: nonstationary reference of sec. 4.4.2
+        type: object
+        additionalProperties: false
+        required: [f_start_Hz, rate_Hz_per_s, duration_s, evaluate_after_s]
+        properties:
+          f_start_Hz: {description: "omega_1(0) / (2 pi) of (4.28) [Hz]", type: number, exclusiveMinimum: 0, maximum: 200}
+          rate_Hz_per_s: {description: "d omega_1/dt / (2 pi) [Hz/s]; 0 = stationary", type: number, minimum: -100, maximum: 100}
+          duration_s: {description: "length of the closed-loop run [s] (size)", type: number, exclusiveMinimum: 0, maximum: 60}
+          evaluate_after_s: {description: "errors are judged after this time (end of the transient) [s]", type: number, minimum: 0, maximum: 60}
   stabilizer:
     type: object
     additionalProperties: false
@@ -58,12 +66,11 @@ properties:
     type: integer
     minimum: 1
     maximum: 12
-  order_sweep_N:
-    description: orders N of the sweep of the max-error reduction (size)
-    type: array
-    minItems: 1
-    maxItems: 12
-    items: {type: integer, minimum: 1, maximum: 12}
+  order_sweep_n_max:
+    description: the sweep of the max-error reduction runs N = 1..order_sweep_n_max (size)
+    type: integer
+    minimum: 1
+    maximum: 12
   scheduling:
     type: object
     additionalProperties: false
@@ -92,11 +99,11 @@ properties:
   spectra:
     type: object
     additionalProperties: false
-    required: [f_max_Hz, stft_width_s, stft_times_s, n_stft_frequencies]
+    required: [f_max_Hz, stft_width_s, n_stft_times, n_stft_frequencies]
     properties:
       f_max_Hz: {description: "top of the DFT / STFT axes [Hz]", type: number, exclusiveMinimum: 0, maximum: 5000}
       stft_width_s: {description: "standard deviation of the Gaussian STFT window (4.11) [s]", type: number, exclusiveMinimum: 0, maximum: 5}
-      stft_times_s: {description: "window centres of Figs. 4.7/4.9 [s]", type: array, minItems: 1, maxItems: 12, items: {type: number, minimum: 0, maximum: 60}}
+      n_stft_times: {description: "window centres of Figs. 4.7/4.9 (size)", type: integer, minimum: 1, maximum: 12}
       n_stft_frequencies: {description: "STFT frequencies on [0, f_max_Hz] (size)", type: integer, minimum: 11, maximum: 5001}
   error_gfrf:
     type: object

@@ -22,7 +22,7 @@ from camless.control.lmi import DecayCheck, lmi_design
 from camless.control.repetitive import RepetitiveController, repetitive_design
 
 __all__ = ["DESIGNS", "STATIONARY", "TIME_VARYING", "TrackingMetrics", "design", "metrics",
-           "plant_linear", "reduction", "reference", "scheduling_grid"]
+           "plant_linear", "reduction", "reference", "scheduling_grid", "stft_times"]
 
 #: stored designs: stationary (pole placement at the 10 Hz reference), RC, time varying (LMIs)
 STATIONARY = ("low_order", "high_order")
@@ -37,6 +37,18 @@ def reference(settings: Mapping[str, Any], case: str) -> Reference:
     return Reference(offset_m=r["offset_mm"] * 1e-3, amplitude_m=r["amplitude_mm"] * 1e-3,
                      f_start_hz=c["f_start_Hz"], rate_hz_per_s=c["rate_Hz_per_s"],
                      duration_s=c["duration_s"], phase_rad=r["phase_rad"])
+
+
+def stft_times(settings: Mapping[str, Any]) -> np.ndarray:
+    """STFT window centres [s]: ``n_stft_times`` evenly inside the nonstationary evaluation window,
+    4 window widths from its ends (clamped to the window if the run is short)."""
+    c = settings["reference"]["nonstationary"]
+    w = 4.0 * settings["spectra"]["stft_width_s"]
+    lo, hi = c["evaluate_after_s"] + w, c["duration_s"] - w
+    if lo > hi:
+        lo, hi = c["evaluate_after_s"], c["duration_s"]
+    n = settings["spectra"]["n_stft_times"]
+    return np.linspace(lo, hi, n) if n > 1 else np.array([0.5 * (lo + hi)])
 
 
 def scheduling_grid(settings: Mapping[str, Any]) -> np.ndarray:

@@ -19,7 +19,6 @@ def check_control_config(config: Mapping[str, Any], root: str | Path = ".") -> I
     - each case's ``evaluate_after_s`` below its ``duration_s``, and its frequency positive over
       the run;
     - ``control.reference.offset_mm - amplitude_mm > 0`` (the valve never below its seat);
-    - ``control.spectra.stft_times_s`` inside the nonstationary run;
     - ``control.analysis.f_max_Hz`` below the Nyquist frequency ``sample_rate_Hz / 2``;
     - the stationary period a whole number of control samples (repetitive control's ``L``).
     """
@@ -37,11 +36,6 @@ def check_control_config(config: Mapping[str, Any], root: str | Path = ".") -> I
     if not ref["offset_mm"] - ref["amplitude_mm"] > 0:
         yield (f"keys 'control.reference.offset_mm' ({ref['offset_mm']}) and 'amplitude_mm' "
                f"({ref['amplitude_mm']}): offset - amplitude must be > 0 (valve above its seat)")
-    dur = ref["nonstationary"]["duration_s"]
-    bad = [t for t in c["spectra"]["stft_times_s"] if not 0 <= t <= dur]
-    if bad:
-        yield (f"key 'control.spectra.stft_times_s': {bad} outside the nonstationary run "
-               f"[0, {dur}] s")
     if not c["analysis"]["f_max_Hz"] < c["sample_rate_Hz"] / 2:
         yield (f"key 'control.analysis.f_max_Hz' ({c['analysis']['f_max_Hz']}) must be below the "
                f"Nyquist frequency {c['sample_rate_Hz'] / 2} Hz of 'control.sample_rate_Hz'")

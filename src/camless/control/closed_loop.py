@@ -205,7 +205,8 @@ def _sensor_arrays(sensor: Sensor | None, K: int):
 
 
 def simulate(model, ctrl: Controller, reference: Reference, *, n_sub: int,
-             sensor: Sensor | None = None, duration_s: float | None = None) -> ClosedLoopResult:
+             sensor: Sensor | None = None, duration_s: float | None = None,
+             x_init=None) -> ClosedLoopResult:
     """Run the sampled-data closed loop on a nonlinear actuator model.
 
     Parameters
@@ -223,6 +224,9 @@ def simulate(model, ctrl: Controller, reference: Reference, *, n_sub: int,
         Measurement chain of the "experiment" (default: ideal).
     duration_s : float, optional
         Overrides ``reference.duration_s``.
+    x_init : array_like, shape (5,), optional
+        Initial plant state (shifted, SI); default the equilibrium (zeros), e.g. a perturbed
+        plant's rest state.
     """
     if n_sub < 1:
         raise ValueError(f"n_sub must be >= 1, got {n_sub}")
@@ -236,7 +240,8 @@ def simulate(model, ctrl: Controller, reference: Reference, *, n_sub: int,
     ym = np.full(K, np.nan)
     u = np.full(K, np.nan)
     sr = np.zeros((2, 5))
-    status, n_valid = _loop(model.kernel_parameters(), np.zeros(5), float(ctrl.dt_s), int(n_sub),
+    x0 = np.zeros(5) if x_init is None else np.asarray(x_init, dtype=float).copy()
+    status, n_valid = _loop(model.kernel_parameters(), x0, float(ctrl.dt_s), int(n_sub),
                             r, omega, noise, q_step, q_low, q_high, *_controller_arrays(ctrl),
                             y, ym, u, sr)
     return ClosedLoopResult(t=t, r=r, y=y, e=r - y, u=u, y_measured=ym,

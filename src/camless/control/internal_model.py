@@ -2,7 +2,8 @@
 
 A low-order internal model contains the exosystem's poles ``{0, +-j omega_1}`` (sec. 4.3.3); the
 high-order one has a pole at every n-fold sum ``omega_k1 + ... + omega_kn`` of the reference
-frequencies ``{0, +-omega_1}`` for ``n <= N`` (4.26), i.e. at ``0, +-j omega_1, ..., +-j N omega_1``.
+frequencies ``{0, +-omega_1}`` for ``n <= N`` (4.26), i.e. at ``0, +-j omega_1, ...,
++-j N omega_1``.
 Each harmonic ``k`` is one rotation block
 
     A_k = [[0, k w], [-k w, 0]],  B_k = [0, k w]^T,
