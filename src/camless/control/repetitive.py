@@ -3,9 +3,9 @@
     C(z^-1) = K_r M(z^-1) Q(z^-1) z^delta z^-L / (1 - Q(z^-1) z^-L),   L = period / dt.
 
 ``M`` is the zero-phase-error tracking inverse of the design model's ZOH
-``G(z) = g z^-d B_a B_u / A`` (Tomizuka's ZPETC): the acceptable zeros ``B_a`` (inside the unit circle with positive real part)
-are cancelled, the others ``B_u`` replaced by their reflection, so that
-``M G = |B_u(e^{j theta})|^2 / B_u(1)^2`` is real and at most 1 -- zero phase.  ``z^delta``
+``G(z) = g z^-d B_a B_u / A`` (Tomizuka's ZPETC): the acceptable zeros ``B_a`` (inside the unit
+circle with positive real part) are cancelled, the others ``B_u`` replaced by their reflection,
+so that ``M G = |B_u(e^{j theta})|^2 / B_u(1)^2`` is real and at most 1 -- zero phase.  ``z^delta``
 absorbs the non-causal part of ``M Q`` (``delta`` is at most ``L``).  ``Q`` is the zero-phase
 binomial filter ``((z + 2 + z^-1) / 4)^m``, ``m`` set by the -6 dB cutoff.
 
