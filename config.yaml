@@ -231,9 +231,11 @@ control:
   # identification strand, sec. 3.4).  Chosen: analytic, because the identified model had not
   # landed when this strand was built.
   design_model: analytic
-  # Orifice of the "simulation" plant.  Chosen: the smooth orifice (3.30), the plant whose GFRFs
-  # (3.44)-(3.47) predict the error spectrum (4.16); `sharp` (3.26) is allowed.
-  orifice: tanh
+  # Orifice of the "simulation" plant.  Chosen: the original orifice (3.26), the physical
+  # dynamics (3.23)-(3.26) the thesis simulates (sec. 3.3.2); the smooth orifice (3.30) with
+  # k = 1000 1/m is much less nonlinear at these spool excursions (k x_s ~ 0.15) and is used by
+  # the error-GFRF stage, whose H1..H3 describe it.  `tanh` is allowed here too.
+  orifice: sharp
   # Controller sample rate: 10 kHz (chosen; the thesis's xPC target rate is not given).
   sample_rate_Hz: 10000.0
   # RK4 steps of the plant per control sample, per orifice.  Chosen: 2 (20 kHz) for the smooth

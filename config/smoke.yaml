@@ -20,6 +20,6 @@ control:
     stationary: {duration_s: 2.0}
     nonstationary: {duration_s: 3.0}
   order_sweep_n_max: 3
-  scheduling: {n_grid: 4, n_between: 2}
+  scheduling: {n_between: 2}
   analysis: {n_frequencies: 4000, bode_n_frequencies: 1001}
   spectra: {n_stft_times: 2, n_stft_frequencies: 101}

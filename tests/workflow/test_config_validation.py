@@ -69,6 +69,18 @@ BAD = [
                                            "x_peq_mm < 3.98"]),
     ("actuator.h1.f_min_Hz", 200.0, ["actuator.h1.f_min_Hz", "actuator.h1.f_max_Hz"]),
     ("actuator.table", "data/actuator/nonexistent.csv", ["actuator.table", "does not exist"]),
+    # control strand
+    ("control.design_model", "fitted", ["control.design_model", "analytic"]),
+    ("control.high_order_N", 0, ["control.high_order_N", ">= 1"]),
+    ("control.scheduling.sigma_per_s", 100.0, ["control.scheduling.sigma_per_s", "<= 30"]),
+    ("control.reference.stationary.evaluate_after_s", 9.0,
+     ["control.reference.stationary.evaluate_after_s", "before the end"]),
+    ("control.reference.amplitude_mm", 2.0, ["control.reference.offset_mm", "seat"]),
+    ("control.reference.stationary.rate_Hz_per_s", 1.0,
+     ["control.reference.stationary.rate_Hz_per_s", "must be 0"]),
+    ("control.analysis.f_max_Hz", 6000.0, ["control.analysis.f_max_Hz", "Nyquist"]),
+    ("control.reference.stationary.f_start_Hz", 7.0, ["control.sample_rate_Hz",
+                                                      "whole number of samples"]),
 ]
 
 

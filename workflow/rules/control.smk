@@ -108,7 +108,8 @@ rule control_error_gfrf:
     output:
         f"{RESULTS}/control/error_gfrf.h5",
     params:
-        science={**CTL_SCIENCE, "control": pick(CTL, "reference", "error_gfrf")},
+        science={**CTL_SCIENCE,
+                 "control": pick(CTL, "reference", "error_gfrf", "plant_substeps")},
         code=code_hash("control_error_gfrf.py"),
     log:
         log_path("control", "error_gfrf"),

@@ -2,15 +2,18 @@
 beside the simulated error's harmonics, low- and high-order designs, stationary reference
 -> results/control/error_gfrf.h5.
 
-The plant GFRFs H1..H3 are those of the smooth-orifice actuator (camless.volterra); the simulated
-errors come from the stationary run on the simulation plant.
+The plant GFRFs H1..H3 are those of the smooth-orifice actuator (camless.volterra).  They are
+checked against closed-loop runs of that same smooth-orifice plant (simulated here), and set
+beside the stationary run on the simulation plant (whose orifice may be the sharp one, which the
+series does not describe).
 """
 
 import numpy as np
 
 from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, read_artifact, write_artifact
-from camless.control.cases import plant_linear
+from camless.control.cases import plant_linear, reference
+from camless.control.closed_loop import simulate
 from camless.control.design import controller_from_artifact
 from camless.control.error_gfrf import ErrorGFRF, predicted_error_spectrum
 from camless.runlog import stage_log
@@ -51,17 +54,26 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         pred = E.sum(axis=0)
         pred[0] *= 0.5  # mean = E(0) / 2 in the convention of (4.13)
         sim = harmonics(run[f"{label}/e"][i0:i0 + n_win] * 1e3, dt, f1, H, t0_s=t[i0])
+        res = simulate(model, ctrl, reference(ctl, "stationary"),
+                       n_sub=ctl["plant_substeps"]["tanh"], duration_s=float(t[-1] + dt))
+        if res.status != 0:
+            raise RuntimeError(f"{label}: smooth-orifice closed loop left its valid region")
+        sim_tanh = harmonics(res.e[i0:i0 + n_win] * 1e3, dt, f1, H, t0_s=t[i0])
         fgrid = np.linspace(0.0, H * f1, 20 * H + 1)
         data.update({
             f"{label}/predicted": Data(pred, "mm", "error amplitude at m f1 from F1..F_order"),
             f"{label}/predicted_by_order": Data(E, "mm", "E_n(j m w1) of (4.16) [n - 1, m]"),
-            f"{label}/simulated": Data(sim, "mm", "error harmonics of the simulated run"),
+            f"{label}/simulated": Data(sim_tanh, "mm", "error harmonics, smooth-orifice run"),
+            f"{label}/simulated_plant": Data(sim, "mm", "error harmonics of the stationary run "
+                                             "on the simulation plant"),
             f"{label}/F1_f": Data(fgrid, "Hz", "axis of |F1|"),
             f"{label}/F1": Data(egf.F1(fgrid), "1", "F1 (4.21), ZOH-held controller"),
         })
         for m in range(H + 1):
-            log.info("%s, harmonic %d: predicted %.4g mm, simulated %.4g mm", label, m,
-                     abs(pred[m]), abs(sim[m]))
+            log.info("%s, harmonic %d: predicted %.4g mm, smooth-orifice run %.4g mm, "
+                     "simulation plant (%s orifice) %.4g mm", label, m, abs(pred[m]),
+                     abs(sim_tanh[m]), run.attrs["orifice"], abs(sim[m]))
     write_artifact(snakemake.output[0], stage=snakemake.rule, params=science,
                    code_sha256=snakemake.params.code, data=data,
-                   attrs={"order": eg["order"], "window_periods": n_win // n_per})
+                   attrs={"order": eg["order"], "window_periods": n_win // n_per,
+                          "plant_orifice": run.attrs["orifice"]})

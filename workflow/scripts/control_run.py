@@ -90,4 +90,5 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     write_artifact(snakemake.output[0], stage=snakemake.rule, params=science,
                    code_sha256=snakemake.params.code, data=data,
                    attrs={"plant": plant_name, "case": case, "evaluate_after_s": after,
+                          "orifice": ctl["orifice"],
                           "x_peq_m": model.loop.x_peq})

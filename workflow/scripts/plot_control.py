@@ -68,7 +68,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         a = read_artifact(inp.error_gfrf, stage="control_error_gfrf",
                           require=["harmonic", "low/predicted", "low/simulated"])
         fig = plots.error_spectrum_figure(a["harmonic"], a["low/predicted"], a["low/simulated"],
-                                          a["high/predicted"], a["high/simulated"])
+                                          a["high/predicted"], a["high/simulated"],
+                                          a["low/simulated_plant"], a["high/simulated_plant"],
+                                          f"{a.attrs['plant_orifice']}-orifice plant")
     elif which == "order_sweep":
         a = read_artifact(inp.sweep, stage="control_order_sweep", require=["N"])
         fig = plots.order_sweep_figure(a["N"], a["stationary/reduction_max"],

@@ -150,16 +150,23 @@ def designs_figure(names, eigenvalues, f, F1):
     return fig
 
 
-def error_spectrum_figure(m, pred_low, sim_low, pred_high, sim_high):
-    """Predicted (4.16) against simulated error harmonics, low- and high-order designs."""
-    fig, ax = new_figure(1, 1, width_in=6.4, height_in=3.6)
+def error_spectrum_figure(m, pred_low, sim_low, pred_high, sim_high, plant_low=None,
+                          plant_high=None, plant_label="simulation plant"):
+    """Predicted (4.16) against simulated error harmonics (smooth-orifice runs), low- and
+    high-order designs; optionally the simulation plant's harmonics (crosses)."""
+    fig, ax = new_figure(1, 1, width_in=7.0, height_in=4.0)
     floor = 1e-12
+    if plant_low is not None:
+        ax.semilogy(m - 0.2, np.maximum(np.abs(plant_low), floor), "x", color="tab:blue",
+                    label=f"{plant_label}, low-order")
+        ax.semilogy(m + 0.2, np.maximum(np.abs(plant_high), floor), "x", color="tab:red",
+                    label=f"{plant_label}, high-order")
     ax.semilogy(m - 0.08, np.maximum(np.abs(sim_low), floor), "o", color="tab:blue",
-                label="simulated, low-order")
+                label="smooth-orifice run, low-order")
     ax.semilogy(m - 0.08, np.maximum(np.abs(pred_low), floor), "s", mfc="none", color="tab:blue",
                 label="predicted F1..F3, low-order")
     ax.semilogy(m + 0.08, np.maximum(np.abs(sim_high), floor), "o", color="tab:red",
-                label="simulated, high-order")
+                label="smooth-orifice run, high-order")
     ax.semilogy(m + 0.08, np.maximum(np.abs(pred_high), floor), "s", mfc="none", color="tab:red",
                 label="predicted F1..F3, high-order")
     ax.set_xticks(m)
