@@ -239,10 +239,12 @@ control:
   # Controller sample rate: 10 kHz (chosen; the thesis's xPC target rate is not given).
   sample_rate_Hz: 10000.0
   # RK4 steps of the plant per control sample, per orifice.  Chosen: 2 (20 kHz) for the smooth
-  # orifice, 8 (80 kHz) for the sharp one, the rates the Volterra sine sweep found accurate.
+  # orifice (20 steps per period of the ~1 kHz hydraulic mode); 4 (40 kHz) for the sharp one:
+  # its kink costs RK4 order at each spool crossing, but the 15 s nonstationary max / RMS error
+  # at 40 kHz agree with 160 kHz to 2e-7 relative (measured; 20 kHz: 6e-7).
   plant_substeps:
     tanh: 2
-    sharp: 8
+    sharp: 4
   reference:
     # (4.28) r = gamma_0 + gamma_1 cos(theta + psi_1).  Chosen: gamma_0 = 2 mm = x_peq (the
     # "positive offset" of Fig. 4.3 about which the valve swings) and gamma_1 = 1 mm: the piston

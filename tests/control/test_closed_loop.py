@@ -27,7 +27,7 @@ def test_compiled_loop_matches_reference_integrator(actuator, designs, settings,
 def test_sharp_orifice_is_the_more_nonlinear_plant(actuator, designs, settings):
     ref = cases.reference(settings, "stationary")
     a = simulate(actuator, designs["low_order"], ref, n_sub=2, duration_s=1.0)
-    b = simulate(actuator.with_orifice("sharp"), designs["low_order"], ref, n_sub=8,
+    b = simulate(actuator.with_orifice("sharp"), designs["low_order"], ref, n_sub=4,
                  duration_s=1.0)
     assert a.status == b.status == 0
     late = a.t >= 0.5
@@ -46,7 +46,7 @@ def test_high_order_beats_low_order_on_the_nonlinear_plant(actuator, designs, se
     m = {}
     plant = actuator.with_orifice("sharp")
     for name in (lo, hi):
-        r = simulate(plant, designs[name], ref, n_sub=8, duration_s=T)
+        r = simulate(plant, designs[name], ref, n_sub=4, duration_s=T)
         assert r.status == 0
         m[name] = cases.metrics(r.t, r.e, r.u, after)
     assert m[hi].max_error_m < 0.9 * m[lo].max_error_m
