@@ -88,12 +88,18 @@ def test_rerun_is_byte_identical(smoke):
 
 @pytest.mark.parametrize(("module", "expected"), [
     ("camless/plots/actuator.py", {"plot_actuator_h1"}),
-    ("camless/claims.py", {"claims"}),
+    # every strand's claims stage writes its artifact with camless.claims.claims_data
+    ("camless/claims.py", "claims*"),
     ("camless/actuator/claims.py", {"claims_actuator", "claims"}),
 ])
 def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected):
     assert _planned_jobs(smoke) == set(), "the smoke run should be complete"
-    assert _planned_after_edit(smoke, module) == expected
+    planned = _planned_after_edit(smoke, module)
+    if expected == "claims*":
+        assert "claims" in planned and {"claims_actuator", "claims_engine"} <= planned
+        assert all(r == "claims" or r.startswith("claims_") for r in planned), planned
+    else:
+        assert planned == expected
     assert _planned_jobs(smoke) == set()
 
 
