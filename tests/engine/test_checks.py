@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from camless.configcheck import ConfigError, load_schema, validate_config
+from camless.config import ConfigError, load_schema, validate_config
 from camless.engine.checks import check_engine_config
 
 ROOT = Path(__file__).resolve().parents[2]

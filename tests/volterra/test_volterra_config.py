@@ -10,7 +10,7 @@ import yaml
 from snakemake.utils import update_config
 
 from camless.actuator.checks import check_actuator_config
-from camless.configcheck import ConfigError, load_schema, validate_config
+from camless.config import ConfigError, load_schema, validate_config
 from camless.volterra.checks import amplitude_label, check_volterra_config
 
 REPO = Path(__file__).resolve().parents[2]

@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from camless.config_checks import cross_checks
-from camless.configcheck import ConfigError, load_schema, validate_config
+from camless.config import ConfigError, load_schema, validate_config
+from camless.config.registry import cross_checks
 
 REPO = Path(__file__).resolve().parents[2]
 SCHEMA = load_schema(REPO / "workflow/schemas/config.schema.yaml")

@@ -5,8 +5,8 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from camless.codehash import code_sha256
-from camless.config_checks import cross_checks
-from camless.configcheck import ConfigError, load_schema, validate_config
+from camless.config import ConfigError, load_schema, validate_config
+from camless.config.registry import cross_checks
 
 ROOT = Path(workflow.basedir)
 RESULTS = "results"
@@ -15,7 +15,7 @@ RESULTS = "results"
 ALL_TARGETS = []
 CLAIM_STRANDS = []
 
-# Schema, then every strand's cross-field checks (camless.config_checks); each message names
+# Schema, then every strand's cross-field checks (camless.config.registry); each message names
 # the keys involved and what is allowed.  Nothing runs if any of them fails.
 try:
     validate_config(

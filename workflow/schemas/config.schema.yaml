@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   camless configuration. Each strand's section lives in its own file next to this one
-  (inlined by camless.configcheck.load_schema). Every key is required and no other keys are
+  (inlined by camless.config.load_schema). Every key is required and no other keys are
   allowed, so that a typo stops the run before any job.
 type: object
 additionalProperties: false

@@ -9,11 +9,9 @@ from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
-from camless.engine.table import TableError, load_table_2_1
+from camless.engine.table import VALVE_NAMES, TableError, load_table_2_1
 
 __all__ = ["VALVE_NAMES", "check_engine_config", "sensitivity_axes"]
-
-VALVE_NAMES = ("intake_1", "intake_2", "exhaust_1", "exhaust_2")
 
 _P_RANGE_PA = (1.0e3, 5.0e7)
 _T_RANGE_K = (150.0, 4000.0)

@@ -15,12 +15,11 @@ from typing import Any
 
 import numpy as np
 
-from camless.configcheck import ConfigError
-from camless.engine.checks import VALVE_NAMES
+from camless.config import ConfigError
 from camless.engine.gas import IdealGas
 from camless.engine.geometry import EngineGeometry, cylinder_volume
 from camless.engine.heat_transfer import WoschniParams
-from camless.engine.table import TableError, load_table_2_1
+from camless.engine.table import VALVE_NAMES, TableError, load_table_2_1
 from camless.engine.valves import EXHAUST, INTAKE, ValveProfile
 
 __all__ = [

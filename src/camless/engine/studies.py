@@ -9,9 +9,9 @@ from typing import Any
 
 import numpy as np
 
-from camless.engine.checks import VALVE_NAMES
 from camless.engine.params import EngineModel
 from camless.engine.solver import SolverOptions, output_grid
+from camless.engine.table import VALVE_NAMES
 from camless.engine.twozone import TwoZoneResult, simulate_two_zone
 
 __all__ = [

@@ -6,7 +6,12 @@ import os
 
 from camless.tables import TableError, read_parameter_table
 
-__all__ = ["REQUIRED_SYMBOLS", "TABLE_2_1_SI_UNITS", "TableError", "load_table_2_1"]
+__all__ = ["REQUIRED_SYMBOLS", "TABLE_2_1_SI_UNITS", "VALVE_NAMES", "TableError",
+           "load_table_2_1"]
+
+#: the engine's four valves (two intake of diameter D_iv, two exhaust of D_ev), as named in
+#: the ``engine.valves`` config section
+VALVE_NAMES = ("intake_1", "intake_2", "exhaust_1", "exhaust_2")
 
 #: SI unit (column ``si_unit``) of every symbol the table may hold: Table 2.1 itself and the
 #: quantities section 2.3.1 states in its text

@@ -1,8 +1,9 @@
-"""Every strand's cross-field configuration checks, in one place.
+"""The registry of every strand's cross-field configuration checks: ``STRAND_CHECKS``.
 
 The Snakefile (``workflow/rules/common.smk``) and the tests both take the list from here, so
 they cannot drift apart.  Imported at parse time: each strand's ``checks`` module uses only the
-standard library.
+standard library.  A new strand adds ``check_<strand>_config(config, root) -> Iterator[str]``
+(in ``src/camless/<strand>/checks.py``) to ``STRAND_CHECKS`` below.
 """
 
 from __future__ import annotations
