@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.camless-installed
 CORES  ?= 2
 
-.PHONY: install reproduce report test test-all smoke bench lint clean
+.PHONY: install reproduce report test test-all smoke bench lint clean verify
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -42,6 +42,10 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check src workflow tests benchmarks
 	$(BIN)/snakemake --lint
+
+## Check every artifact under results/ (HDF5 checksums, whole PNGs); prints the --forcerun line.
+verify: $(STAMP)
+	$(BIN)/python -m camless.verify results
 
 clean:
 	rm -rf results .snakemake

@@ -11,6 +11,8 @@ from camless import __version__
 from camless.artifacts import (
     ArtifactError,
     Data,
+    atomic_open,
+    dataset_sha256,
     params_sha256,
     read_artifact,
     write_artifact,
@@ -163,3 +165,88 @@ def test_killed_writer_leaves_no_file_that_looks_whole(tmp_path):
     write_artifact(target, stage="big", params={}, data={"x": Data(np.ones(3), "1")})
     assert read_artifact(target, stage="big")["x"].size == 3
     assert [p.name for p in tmp_path.iterdir()] == ["big.h5"]
+
+
+def _flip_byte_in_dataset(path, name, index=3):
+    """Flip one byte inside a dataset's stored values, leaving every HDF5 header intact."""
+    with h5py.File(path, "r") as h5:
+        offset = h5[name].id.get_offset()
+    assert offset is not None, f"{name} has no contiguous storage"
+    raw = bytearray(path.read_bytes())
+    raw[offset + index] ^= 0xFF
+    path.write_bytes(bytes(raw))
+
+
+@pytest.mark.parametrize("name", ["f", "H", "group/matrix"])
+def test_flipped_bytes_inside_a_dataset_are_detected(tmp_path, name):
+    p = _write(tmp_path / "a.h5")
+    _flip_byte_in_dataset(p, name)
+    with h5py.File(p) as h5:  # the file still opens: the damage is in the values only
+        h5[name][()]
+    with pytest.raises(ArtifactError) as info:
+        read_artifact(p)
+    msg = str(info.value)
+    assert f"a.h5: dataset {name!r} is corrupt" in msg
+    assert f"snakemake --forcerun {p}" in msg
+
+
+def test_every_dataset_carries_its_checksum(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    art = read_artifact(p)
+    with h5py.File(p) as h5:
+        for name, values in art.data.items():
+            assert h5[name].attrs["sha256"] == dataset_sha256(values)
+
+
+def test_truncated_file_names_the_rebuild_command(tmp_path):
+    p = _write(tmp_path / "a.h5")
+    cut = tmp_path / "cut.h5"
+    cut.write_bytes(p.read_bytes()[: p.stat().st_size * 3 // 4])
+    with pytest.raises(ArtifactError, match=r"cut\.h5: truncated or corrupt.*snakemake "
+                                            r"--forcerun .*cut\.h5"):
+        read_artifact(cut)
+
+
+@pytest.mark.parametrize(("umask", "mode"), [(0o022, 0o644), (0o002, 0o664), (0o077, 0o600)])
+def test_outputs_get_the_permissions_the_umask_allows(tmp_path, umask, mode):
+    old = os.umask(umask)
+    try:
+        p = _write(tmp_path / "a.h5")
+        with atomic_open(tmp_path / "t.csv", newline="") as fh:
+            fh.write("a,b\n")
+    finally:
+        os.umask(old)
+    assert p.stat().st_mode & 0o777 == mode
+    assert (tmp_path / "t.csv").stat().st_mode & 0o777 == mode
+
+
+def test_atomic_open_leaves_nothing_on_failure_and_keeps_old_file(tmp_path):
+    target = tmp_path / "t.csv"
+    target.write_text("old\n")
+    with pytest.raises(RuntimeError), atomic_open(target) as fh:
+        fh.write("half a tab")
+        raise RuntimeError("killed")
+    assert target.read_text() == "old\n"
+    assert [q.name for q in tmp_path.iterdir()] == ["t.csv"]
+
+
+def test_verify_names_damaged_files_and_prints_the_forcerun_line(tmp_path, capsys):
+    from camless.verify import main
+
+    results = tmp_path / "results"
+    good = _write(results / "s/good.h5")
+    bad = _write(results / "s/bad.h5")
+    _flip_byte_in_dataset(bad, "f")
+    (results / "s/fig.png").write_bytes(b"\x89PNG\r\n\x1a\n" + b"x" * 20)  # no IEND: truncated
+    (results / "logs").mkdir()
+    (results / "logs/x.png").write_bytes(b"not checked")
+    assert main([str(results)]) == 1
+    out = capsys.readouterr().out
+    assert f"{bad}: dataset 'f' is corrupt" in out and "fig.png: truncated PNG" in out
+    assert str(good) not in out.replace(str(bad), "")
+    assert out.strip().splitlines()[-1] == (
+        f"snakemake --forcerun {bad} {results / 's/fig.png'}")
+    bad.unlink()
+    (results / "s/fig.png").unlink()
+    assert main([str(results)]) == 0
+    assert "all 1 outputs" in capsys.readouterr().out

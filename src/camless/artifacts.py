@@ -5,21 +5,31 @@ and every stage reads its inputs through :func:`read_artifact`.  The layout is::
 
     /                      attrs: stage, camless_version, params_json, params_sha256,
                                   code_sha256 (optional), plus stage-specific scalars
-    /<name>                dataset, attrs: units (always), description (optional)
+    /<name>                dataset, attrs: units (always), sha256 (always), description
     /<group>/<name>        datasets may live in groups ("group/name" keys)
 
 Writes go to a temporary file in the destination folder followed by :func:`os.replace`,
-so a killed job never leaves a half-written file under the final name.  No time stamps are
-stored (``track_times=False`` on every object), so the same parameters give the same bytes.
+so a killed job never leaves a half-written file under the final name; the file gets the
+permissions the umask allows (0644 under the usual 022), not the temporary's 0600.  No time
+stamps are stored (``track_times=False`` on every object), so the same parameters give the same
+bytes.
+
+Every dataset carries the sha256 of its values (:func:`dataset_sha256`), and
+:func:`read_artifact` recomputes it: bytes flipped inside a dataset, with the HDF5 header
+intact, fail the read with the file and the dataset named instead of flowing downstream.
+:func:`verify_artifact` checks a file without loading it into an :class:`Artifact`
+(``camless verify`` runs it over ``results/``).  Every read error says how to rebuild the file
+(``snakemake --forcerun <file>``).
 """
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
 import tempfile
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -33,15 +43,69 @@ __all__ = [
     "Artifact",
     "ArtifactError",
     "Data",
+    "atomic_open",
     "canonical_json",
+    "dataset_sha256",
     "params_sha256",
     "read_artifact",
+    "rebuild_hint",
+    "verify_artifact",
     "write_artifact",
 ]
 
 
 class ArtifactError(RuntimeError):
-    """An artifact is missing, unreadable, truncated, of the wrong stage or incomplete."""
+    """An artifact is missing, unreadable, truncated, corrupt, of the wrong stage or incomplete.
+
+    The message names the file (and the dataset where one is at fault) and ends with the
+    command that rebuilds the file.
+    """
+
+
+def rebuild_hint(path: str | os.PathLike) -> str:
+    """The command that rebuilds ``path`` and everything downstream of it."""
+    return (f"rebuild it with: snakemake --forcerun {path} (add the --workflow-profile / "
+            f"--configfile options of your run)")
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _publish(tmp: Path, path: Path) -> None:
+    """fsync ``tmp``, give it the permissions the umask allows, and move it to ``path``."""
+    with open(tmp, "rb+") as fh:
+        os.fsync(fh.fileno())
+    os.chmod(tmp, 0o666 & ~_umask())
+    os.replace(tmp, path)
+
+
+@contextlib.contextmanager
+def atomic_open(path: str | os.PathLike, mode: str = "w", **kwargs: Any) -> Iterator[Any]:
+    """Open a temporary file beside ``path`` for writing; on success it replaces ``path``.
+
+    For the text outputs of a stage (CSV tables, HTML): a killed job leaves no half file under
+    the final name, and the file gets the permissions the umask allows.  ``kwargs`` go to
+    :func:`open` (``newline=""`` for :mod:`csv`, ``encoding``).
+    """
+    if "w" not in mode:
+        raise ValueError(f"atomic_open writes; mode {mode!r} has no 'w'")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        if "b" not in mode:
+            kwargs.setdefault("encoding", "utf-8")
+        with open(tmp, mode, **kwargs) as fh:
+            yield fh
+        _publish(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 @dataclass(frozen=True)
@@ -89,6 +153,27 @@ def params_sha256(params: Mapping[str, Any]) -> str:
     return hashlib.sha256(canonical_json(params).encode()).hexdigest()
 
 
+def dataset_sha256(values: Any) -> str:
+    """sha256 of a dataset's values as :func:`read_artifact` returns them.
+
+    Numbers: dtype (little-endian), shape and the C-ordered bytes; strings: shape and each
+    item's UTF-8 bytes with its length.  Stored in the dataset's ``sha256`` attribute.
+    """
+    arr = np.asarray(values)
+    digest = hashlib.sha256()
+    if arr.dtype.kind in "OUS":
+        digest.update(f"str{arr.shape}".encode())
+        for item in arr.ravel():
+            raw = item.encode() if isinstance(item, str) else bytes(item)
+            digest.update(len(raw).to_bytes(8, "little"))
+            digest.update(raw)
+    else:
+        arr = np.ascontiguousarray(arr, dtype=arr.dtype.newbyteorder("<"))
+        digest.update(f"{arr.dtype.str}{arr.shape}".encode())
+        digest.update(arr.tobytes())
+    return digest.hexdigest()
+
+
 def _write_dataset(h5: h5py.File, name: str, item: Data) -> None:
     values = item.values
     if isinstance(values, str) or (
@@ -96,14 +181,15 @@ def _write_dataset(h5: h5py.File, name: str, item: Data) -> None:
     ):
         arr = np.asarray(values, dtype=object)
         dtype = h5py.string_dtype("utf-8")
-        dset = h5.create_dataset(name, data=arr.astype(str).astype(object), dtype=dtype,
-                                 track_times=False)
+        arr = arr.astype(str).astype(object)
+        dset = h5.create_dataset(name, data=arr, dtype=dtype, track_times=False)
     else:
         arr = np.asarray(values)
         if arr.dtype.kind not in "biufc":
             raise TypeError(f"dataset {name!r}: unsupported dtype {arr.dtype}")
         dset = h5.create_dataset(name, data=arr, track_times=False)
     dset.attrs["units"] = item.units
+    dset.attrs["sha256"] = dataset_sha256(arr)
     if item.description:
         dset.attrs["description"] = item.description
 
@@ -180,9 +266,7 @@ def write_artifact(
                                     f"got {type(item).__name__}")
                 _ensure_groups(h5, name)
                 _write_dataset(h5, name, item)
-        with open(tmp, "rb+") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
+        _publish(tmp, path)
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
@@ -233,6 +317,71 @@ def _decode(value: Any) -> Any:
     return value
 
 
+_PROVENANCE = ("stage", "camless_version", "params_json", "params_sha256")
+
+
+def _load(path: Path) -> tuple[dict, dict, dict]:
+    """Attributes, data and units of every dataset, each dataset's checksum verified."""
+    if not path.is_file():
+        raise ArtifactError(f"{path}: artifact does not exist; {rebuild_hint(path)}")
+    try:
+        with open(path, "rb") as fh:
+            signature = fh.read(8)
+    except OSError as exc:
+        raise ArtifactError(f"{path}: cannot be read ({exc})") from exc
+    if signature != b"\x89HDF\r\n\x1a\n":
+        raise ArtifactError(f"{path}: not an HDF5 file (bad signature {signature!r}); "
+                            f"{rebuild_hint(path)}")
+    data: dict[str, Any] = {}
+    units: dict[str, str] = {}
+    current = ""
+    try:
+        with h5py.File(path, "r") as h5:
+            attrs = {k: _decode(v) for k, v in h5.attrs.items()}
+            for key in _PROVENANCE:
+                if key not in attrs:
+                    raise ArtifactError(f"{path}: missing provenance attribute {key!r}; "
+                                        "not written by camless.artifacts.write_artifact")
+            names: list[str] = []
+            h5.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+            for name in names:
+                current = name
+                obj = h5[name]
+                if h5py.check_string_dtype(obj.dtype) is not None:
+                    values = np.asarray(obj.asstr()[()], dtype=object)
+                else:
+                    values = obj[()]
+                stored = _decode(obj.attrs.get("sha256", ""))
+                if not stored:
+                    raise ArtifactError(
+                        f"{path}: dataset {name!r} has no sha256 checksum (written by an older "
+                        f"camless, or not by camless.artifacts); {rebuild_hint(path)}")
+                if dataset_sha256(values) != stored:
+                    raise ArtifactError(
+                        f"{path}: dataset {name!r} is corrupt (its values do not match the "
+                        f"sha256 stored when it was written); {rebuild_hint(path)}")
+                data[name] = values
+                units[name] = _decode(obj.attrs.get("units", ""))
+    except (OSError, RuntimeError, KeyError, ValueError, UnicodeDecodeError) as exc:
+        if isinstance(exc, ArtifactError):
+            raise
+        where = f" (at dataset {current!r})" if current else ""
+        raise ArtifactError(f"{path}: truncated or corrupt HDF5 file{where} ({exc}); "
+                            f"{rebuild_hint(path)}") from exc
+    return attrs, data, units
+
+
+def verify_artifact(path: str | os.PathLike) -> None:
+    """Check that ``path`` is a whole camless artifact whose every dataset matches its checksum.
+
+    Raises
+    ------
+    ArtifactError
+        Naming the file, the dataset at fault and the command that rebuilds it.
+    """
+    _load(Path(path))
+
+
 def read_artifact(
     path: str | os.PathLike,
     *,
@@ -252,40 +401,12 @@ def read_artifact(
     Raises
     ------
     ArtifactError
-        Naming the file and what is wrong: missing, not HDF5, truncated or corrupt,
-        no provenance, wrong stage, or a required dataset missing.
+        Naming the file and what is wrong: missing, not HDF5, truncated or corrupt (a dataset
+        whose values do not match its stored sha256 is named), no provenance, wrong stage, or
+        a required dataset missing; for a damaged file, with the command that rebuilds it.
     """
     path = Path(path)
-    if not path.is_file():
-        raise ArtifactError(f"{path}: artifact does not exist")
-    try:
-        with open(path, "rb") as fh:
-            signature = fh.read(8)
-    except OSError as exc:
-        raise ArtifactError(f"{path}: cannot be read ({exc})") from exc
-    if signature != b"\x89HDF\r\n\x1a\n":
-        raise ArtifactError(f"{path}: not an HDF5 file (bad signature {signature!r})")
-    try:
-        with h5py.File(path, "r") as h5:
-            attrs = {k: _decode(v) for k, v in h5.attrs.items()}
-            data: dict[str, np.ndarray] = {}
-            units: dict[str, str] = {}
-
-            def visit(name: str, obj: Any) -> None:
-                if isinstance(obj, h5py.Dataset):
-                    if h5py.check_string_dtype(obj.dtype) is not None:
-                        data[name] = np.asarray(obj.asstr()[()], dtype=object)
-                    else:
-                        data[name] = obj[()]
-                    units[name] = _decode(obj.attrs.get("units", ""))
-
-            h5.visititems(visit)
-    except OSError as exc:
-        raise ArtifactError(f"{path}: truncated or corrupt HDF5 file ({exc})") from exc
-    for key in ("stage", "camless_version", "params_json", "params_sha256"):
-        if key not in attrs:
-            raise ArtifactError(f"{path}: missing provenance attribute {key!r}; "
-                                "not written by camless.artifacts.write_artifact")
+    attrs, data, units = _load(path)
     if stage is not None:
         allowed = {stage} if isinstance(stage, str) else set(stage)
         if attrs["stage"] not in allowed:

@@ -58,3 +58,11 @@ def test_library_import_direction(module):
     if "plots" not in module.relative_to(REPO / "src/camless").parts:
         assert not any(n.startswith("camless.plots") or n == "matplotlib"
                        or n.startswith("matplotlib.") for n in imported), module
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=[s.name for s in SCRIPTS])
+def test_scripts_write_outputs_atomically(script):
+    """Outputs go through write_artifact, save_figure or atomic_open, never a plain open()."""
+    text = script.read_text()
+    plain = re.findall(r"open\(snakemake\.output[^)]*\"w|\.write_text\(|\.to_csv\(", text)
+    assert not plain, f"{script.name}: write outputs with camless.artifacts.atomic_open"

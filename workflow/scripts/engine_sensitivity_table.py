@@ -5,7 +5,7 @@ import csv
 
 import numpy as np
 
-from camless.artifacts import Data, read_artifact, write_artifact
+from camless.artifacts import Data, atomic_open, read_artifact, write_artifact
 from camless.engine.claims import study_claims
 from camless.plots import save_figure
 from camless.plots.engine import plot_sensitivity
@@ -51,7 +51,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         h = holds[c_i]
         log.info("%s holds on %d of %d lift profiles that are feasible and solved", name,
                  int(np.nansum(h)), int(np.isfinite(h).sum()))
-    with open(snakemake.output.csv, "w", newline="") as fh:
+    with atomic_open(snakemake.output.csv, newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         for r in rows:

@@ -7,7 +7,7 @@ import numpy as np
 
 from camless.actuator.nonlinear import NonlinearActuator
 from camless.actuator.simulate import SweepSettings, sine_sweep
-from camless.artifacts import Data, write_artifact
+from camless.artifacts import Data, atomic_open, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.compare import amplitude_convergence
 from camless.volterra.spectra import harmonic_spectra
@@ -66,7 +66,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                                   "fails above max_slope_deviation)"),
         },
     )
-    with open(snakemake.output.csv, "w", newline="") as fh:
+    with atomic_open(snakemake.output.csv, newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["order_N", "harmonic_m", "f_Hz", "slope", "predicted_power"])
         for r in rows:

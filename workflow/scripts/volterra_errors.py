@@ -8,7 +8,7 @@ import csv
 
 import numpy as np
 
-from camless.artifacts import Data, read_artifact, write_artifact
+from camless.artifacts import Data, atomic_open, read_artifact, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.compare import harmonic_errors
 
@@ -46,7 +46,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     write_artifact(snakemake.output.h5, stage=snakemake.rule, params=science,
                    code_sha256=snakemake.params.code, data=data,
                    attrs={"amplitude_mm": float(spec["amplitude"][k] * 1e3)})
-    with open(snakemake.output.csv, "w", newline="") as fh:
+    with atomic_open(snakemake.output.csv, newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["orifice", "order_N", "harmonic_m", "rel_median", "rel_max",
                     "rel_to_Y1_median", "rel_to_Y1_max", "n_frequencies"])
