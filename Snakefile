@@ -19,8 +19,19 @@ include: "workflow/rules/engine.smk"
 include: "workflow/rules/claims.smk"
 
 
+onstart:
+    remove_orphaned_scripts()
+
+
+onsuccess:
+    remove_orphaned_scripts()
+
+
+onerror:
+    remove_orphaned_scripts()
+
+
 rule all:
     default_target: True
     input:
-        ALL_TARGETS,
-        "results/claims.csv",
+        default_targets(),

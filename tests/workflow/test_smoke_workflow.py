@@ -48,11 +48,9 @@ def _digests(results):
 
 
 @pytest.fixture(scope="module")
-def smoke(tmp_path_factory):
-    work = tmp_path_factory.mktemp("smoke") / "repo"
-    shutil.copytree(REPO, work, ignore=IGNORE)
-    _run(work, "--workflow-profile", "workflow/profiles/ci")
-    return work
+def smoke(smoke_run):
+    """The session's complete smoke run (tests/workflow/conftest.py)."""
+    return smoke_run
 
 
 def test_smoke_outputs_and_report(smoke):

@@ -1,8 +1,11 @@
 # Shared machinery: config validation at parse time, code hashes, target registries.
 
+import os
+import time
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
+from snakemake.io import is_flagged
 
 from camless.codehash import code_sha256
 from camless.config import ConfigError, load_schema, validate_config
@@ -10,6 +13,11 @@ from camless.config.registry import cross_checks
 
 ROOT = Path(workflow.basedir)
 RESULTS = "results"
+
+# numba's cache of the compiled kernels goes under the working directory's .snakemake/, not into
+# src/camless/*/__pycache__ (a shared source tree on a cluster); NUMBA_CACHE_DIR chooses another
+# folder.  Jobs inherit it (local subprocesses, and sbatch's default --export=ALL).
+os.environ.setdefault("NUMBA_CACHE_DIR", str(Path(".snakemake/numba-cache").resolve()))
 
 # Final targets and claim-bearing strands, appended to by each strand's rules file.
 ALL_TARGETS = []
@@ -23,6 +31,39 @@ try:
     )
 except ConfigError as exc:
     raise WorkflowError(str(exc)) from None
+
+
+def default_targets():
+    """Every artifact of the workflow, the targets of ``rule all``.
+
+    ``ALL_TARGETS`` (what each strand appends), every wildcard-free output of every rule, and
+    every wildcard-free input under ``results/`` (sweep points that a consumer lists with
+    ``expand``).  So deleting any artifact, or a kill that leaves one missing, makes the next
+    plain ``snakemake`` rebuild it (tests/workflow/test_targets.py holds every strand to it).
+    """
+    targets = list(ALL_TARGETS)
+    for rule in workflow.rules:
+        if rule.name == "all":
+            continue
+        files = [f for f in rule.output if not is_flagged(f, "temp")]
+        files += [f for f in rule.input if str(f).startswith(f"{RESULTS}/")]
+        targets += [str(f) for f in files if isinstance(f, str) and "{" not in str(f)]
+    return list(dict.fromkeys(targets))
+
+
+_RUN_STARTED = time.time()
+
+
+def remove_orphaned_scripts():
+    """Delete ``.snakemake/scripts/tmp*.py`` left by a killed run (Snakemake deletes its own
+    after each job).  Runs at the start and end of every run (``onstart``/``onsuccess``/
+    ``onerror``), so only scripts older than this run's start are touched."""
+    for path in Path(".snakemake/scripts").glob("tmp*.py"):
+        try:
+            if path.stat().st_mtime < _RUN_STARTED:
+                path.unlink()
+        except FileNotFoundError:
+            pass
 
 
 def code_hash(script):

@@ -22,23 +22,28 @@ properties:
       p_im_Pa:
         description: intake manifold pressure [Pa], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 1000
+        maximum: 5.0e+7
       T_im_K:
         description: intake manifold temperature [K], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
       p_em_Pa:
         description: exhaust manifold pressure [Pa], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 1000
+        maximum: 5.0e+7
       T_em_K:
         description: exhaust manifold temperature [K], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
       T_wall_K:
         description: cylinder wall temperature [K], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
   gas:
     type: object
     additionalProperties: false
@@ -73,6 +78,7 @@ properties:
         description: unit of p in (2.9) [Pa] (chosen, kPa)
         type: number
         exclusiveMinimum: 0
+        maximum: 1.0e+6
   flow:
     type: object
     additionalProperties: false
@@ -101,11 +107,13 @@ properties:
       p_Pa:
         description: cylinder pressure at the start [Pa] (chosen)
         type: number
-        exclusiveMinimum: 0
+        minimum: 1000
+        maximum: 5.0e+7
       T_K:
         description: cylinder temperature at the start [K] (chosen)
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
   theta_end_cad:
     description: end of the simulated window [CAD]
     type: number
@@ -225,7 +233,7 @@ properties:
       window_cad:
         description: crank-angle window [start, end] of the least-squares fit [CAD]
         type: array
-        items: {type: number}
+        items: {type: number, minimum: -720, maximum: 1440}
         minItems: 2
         maxItems: 2
       other_windows_cad:
@@ -233,7 +241,7 @@ properties:
         type: array
         items:
           type: array
-          items: {type: number}
+          items: {type: number, minimum: -720, maximum: 1440}
           minItems: 2
           maxItems: 2
         maxItems: 10
@@ -257,6 +265,7 @@ properties:
         type: array
         items: {type: number, minimum: 0, maximum: 1000}
         minItems: 2
+        maxItems: 100
         uniqueItems: true
   studies:
     type: object
@@ -283,6 +292,7 @@ properties:
                   type: array
                   items:
                     enum: [intake_1, intake_2, exhaust_1, exhaust_2]
+                  maxItems: 4
                   uniqueItems: true
                 open_shift_cad:
                   description: shift of their opening angle [CAD], positive = retard

@@ -91,6 +91,7 @@ properties:
         description: orifice models simulated, smooth (3.30) and/or original (3.26)
         type: array
         minItems: 1
+        maxItems: 2
         uniqueItems: true
         items:
           enum: [tanh, sharp]

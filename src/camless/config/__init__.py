@@ -15,6 +15,14 @@ This package imports only :mod:`camless.config.schema`; import the registry expl
 :class:`ConfigError` without importing every other strand's checks.
 """
 
-from camless.config.schema import ConfigError, describe_allowed, load_schema, validate_config
+from camless.config.schema import (
+    ConfigError,
+    describe_allowed,
+    load_schema,
+    non_finite_numbers,
+    schema_leaves,
+    validate_config,
+)
 
-__all__ = ["ConfigError", "describe_allowed", "load_schema", "validate_config"]
+__all__ = ["ConfigError", "describe_allowed", "load_schema", "non_finite_numbers",
+           "schema_leaves", "validate_config"]

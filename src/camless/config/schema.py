@@ -3,11 +3,15 @@
 Used by the Snakefile at parse time, so it imports only the standard library, PyYAML and
 jsonschema.  Every problem is collected and reported at once, each line naming the dotted key
 (``actuator.inner_loop.k_st_A_per_m``) and what is allowed there.
+
+Non-finite numbers (``.nan``, ``.inf`` in YAML) are rejected everywhere before the schema runs:
+JSON-schema comparisons are false for NaN, so ``minimum``/``maximum`` alone would let them pass.
 """
 
 from __future__ import annotations
 
 import copy
+import math
 import os
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
@@ -16,7 +20,8 @@ from typing import Any
 import yaml
 from jsonschema import Draft202012Validator
 
-__all__ = ["ConfigError", "describe_allowed", "load_schema", "validate_config"]
+__all__ = ["ConfigError", "describe_allowed", "load_schema", "non_finite_numbers",
+           "schema_leaves", "validate_config"]
 
 CrossCheck = Callable[[Mapping[str, Any]], Iterable[str]]
 
@@ -117,6 +122,56 @@ def _message(err) -> str:
             f"allowed: {describe_allowed(err.schema)}")
 
 
+def _subschema(schema: Mapping[str, Any], key: Any) -> Mapping[str, Any]:
+    """The schema of ``key`` inside an object (str key) or array (int key) schema node."""
+    if isinstance(key, int):
+        items = schema.get("items", {})
+        prefix = schema.get("prefixItems", [])
+        return prefix[key] if key < len(prefix) else (items if isinstance(items, Mapping) else {})
+    props = schema.get("properties", {})
+    if key in props:
+        return props[key]
+    extra = schema.get("additionalProperties", {})
+    return extra if isinstance(extra, Mapping) else {}
+
+
+def non_finite_numbers(config: Any, schema: Mapping[str, Any] | None = None,
+                       path: tuple = ()) -> list[str]:
+    """One message per NaN or infinite number anywhere in ``config``, naming its dotted key."""
+    schema = schema or {}
+    problems: list[str] = []
+    if isinstance(config, float) and not math.isfinite(config):
+        problems.append(f"key '{_key(path)}': {config!r} is not a finite number; allowed: "
+                        f"{describe_allowed(schema)}")
+    elif isinstance(config, Mapping):
+        for k, v in config.items():
+            problems += non_finite_numbers(v, _subschema(schema, k), (*path, k))
+    elif isinstance(config, (list, tuple)):
+        for i, v in enumerate(config):
+            problems += non_finite_numbers(v, _subschema(schema, i), (*path, i))
+    return problems
+
+
+def schema_leaves(config: Any, schema: Mapping[str, Any],
+                  path: tuple = ()) -> list[tuple[tuple, Any, Mapping[str, Any]]]:
+    """``(key path, value, schema)`` of every scalar and every array of scalars in ``config``.
+
+    Walks the config and its schema together (``properties``, ``additionalProperties``,
+    ``items``), so that a test can try bad values at every key the schema governs.
+    """
+    if isinstance(config, Mapping):
+        out = []
+        for k, v in config.items():
+            out += schema_leaves(v, _subschema(schema, k), (*path, k))
+        return out
+    if isinstance(config, list) and any(isinstance(v, (Mapping, list)) for v in config):
+        out = []
+        for i, v in enumerate(config):
+            out += schema_leaves(v, _subschema(schema, i), (*path, i))
+        return out
+    return [(path, config, schema)]
+
+
 def validate_config(config: Mapping[str, Any], schema: Mapping[str, Any],
                     checks: Iterable[CrossCheck] = ()) -> None:
     """Validate ``config`` against ``schema`` then run cross-field ``checks``.
@@ -129,7 +184,8 @@ def validate_config(config: Mapping[str, Any], schema: Mapping[str, Any],
         JSON schema (draft 2020-12), e.g. from :func:`load_schema`.
     checks : iterable of callables
         Each takes the config and yields messages (naming keys) for cross-field problems.
-        Checks run only when the schema passes, so they can rely on types and required keys.
+        Checks run only when the schema passes and every number is finite, so they can rely
+        on types, ranges and required keys.
 
     Raises
     ------
@@ -139,7 +195,8 @@ def validate_config(config: Mapping[str, Any], schema: Mapping[str, Any],
     validator = Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(copy.deepcopy(dict(config))),
                     key=lambda e: (_key(e.absolute_path), e.validator))
-    problems = [m for e in errors for m in _message(e).splitlines()]
+    problems = non_finite_numbers(config, schema)
+    problems += [m for e in errors for m in _message(e).splitlines()]
     if not problems:
         for check in checks:
             problems.extend(check(config))

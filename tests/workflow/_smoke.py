@@ -1,0 +1,30 @@
+"""Helpers of the workflow tests: run snakemake, digest the outputs (see conftest.py)."""
+
+import hashlib
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+IGNORE = shutil.ignore_patterns(".venv", ".git", "results", ".snakemake", "__pycache__",
+                                ".pytest_cache", ".ruff_cache", "*.egg-info", ".benchmarks")
+CI = ("--workflow-profile", "workflow/profiles/ci")
+
+
+def run_snakemake(workdir, *args, timeout=900):
+    """Run snakemake in ``workdir``; fail with its output if it fails."""
+    proc = subprocess.run([SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True,
+                          timeout=timeout)
+    if proc.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout}\n{proc.stderr}")
+    return proc.stdout + proc.stderr
+
+
+def digests(results):
+    """sha256 of every artifact, table and figure under ``results`` (logs and benchmarks aside)."""
+    return {p.relative_to(results).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(Path(results).rglob("*"))
+            if p.is_file() and p.suffix in {".h5", ".csv", ".png", ".html"}
+            and not p.name.startswith(".")}
