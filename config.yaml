@@ -86,10 +86,13 @@ engine:
   valves:
     # Timing from sec. 2.3.1: EVO -168, EVC -20, IVO 32, IVC 180 CAD (0 = TDC of the intake
     # stroke); open_cad/close_cad are where the lift leaves/returns to zero.  Diameters from
-    # Table 2.1.  Chosen (the thesis gives no lift curve): 8 mm plateau (L/D = 0.24, below the
-    # 0.25 where the curtain stops limiting) and 30 CAD raised-cosine ramps (3.3 ms at
-    # 1500 rpm, the transition time of electrohydraulic camless actuators, ch. 3-4).  The
-    # engine_sensitivity stage reports how the conclusions depend on both.
+    # Table 2.1.  Chosen (the thesis gives no lift curve): 8 mm plateau and 30 CAD
+    # raised-cosine ramps (3.3 ms at 1500 rpm, the transition time of electrohydraulic camless
+    # actuators, ch. 3-4).  The flow area of (2.10) is the curtain pi D L up to L/D = 1/4 and
+    # the port pi D^2/4 above (camless.engine.valves.flow_area): at 8 mm the 34 mm intake
+    # valves (L/D = 0.235) are curtain-limited throughout, the 30 mm exhaust valves
+    # (L/D = 0.267) port-limited above 7.5 mm lift.  The engine_sensitivity stage reports how
+    # the conclusions depend on lift and ramp.
     intake_1: {open_cad: 32.0, close_cad: 180.0, max_lift_mm: 8.0, ramp_cad: 30.0, diameter_mm: 34.0}
     intake_2: {open_cad: 32.0, close_cad: 180.0, max_lift_mm: 8.0, ramp_cad: 30.0, diameter_mm: 34.0}
     exhaust_1: {open_cad: -168.0, close_cad: -20.0, max_lift_mm: 8.0, ramp_cad: 30.0, diameter_mm: 30.0}
@@ -143,7 +146,8 @@ engine:
   sensitivity:
     # Lift profiles the thesis does not give: every combination of n_max_lifts evenly spaced
     # maximum lifts and n_ramps evenly spaced ramp lengths, applied to all four valves.
-    # Chosen ranges: 6..12 mm (L/D 0.18..0.35) and 15..60 CAD (1.7..6.7 ms at 1500 rpm).
+    # Chosen ranges: 6..12 mm (L/D 0.18..0.35 intake, 0.20..0.40 exhaust: port-limited above
+    # 0.25) and 15..60 CAD (1.7..6.7 ms at 1500 rpm).
     max_lift_mm_range: [6.0, 12.0]
     ramp_cad_range: [15.0, 60.0]
     # Size: grid points per axis (one DAG job per maximum lift).

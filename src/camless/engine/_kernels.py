@@ -10,7 +10,11 @@ State vector (independent variable: crank angle in CAD)::
     y[8] Q [J]          cumulative wall heat    integral of (2.8)
     y[9] H [J]          cumulative enthalpy inflow through the valves
 
-With two states only the cylinder volume system is integrated.
+With ``N_SINGLE_ZONE`` (2) states only the cylinder volume system is integrated.
+
+The flat parameter layouts the kernels read -- the scalar vector ``P`` (indices ``I_*``) and the
+valve table ``VAL`` (columns ``V_*``) -- are defined here, beside the kernels;
+:meth:`camless.engine.params.EngineModel.pack` fills them.
 """
 
 from __future__ import annotations
@@ -21,35 +25,48 @@ import numpy as np
 from numba import njit
 
 from camless.engine.geometry import _volume, _volume_per_rad, _wall_area
-from camless.engine.heat_transfer import woschni_coefficient
-from camless.engine.params import (
-    I_A,
-    I_ALPHA,
-    I_BORE,
-    I_CD,
-    I_DTDTHETA,
-    I_ETA,
-    I_EVMIX,
-    I_GAMMA,
-    I_L,
-    I_M2FLOOR,
-    I_OMEGA,
-    I_PEM,
-    I_PIM,
-    I_PUNIT,
-    I_R,
-    I_RC,
-    I_RLIN,
-    I_TEM,
-    I_TIM,
-    I_TWALL,
-    I_VD,
-    I_WCHAR,
-)
-from camless.engine.valves import _lift_scalar, orifice_flow
+from camless.engine.heat_transfer import wall_heat_rate, woschni_coefficient
+from camless.engine.valves import _lift_scalar, flow_area, orifice_flow
 
+# ---- state layout: the single-zone kernel integrates the first N_SINGLE_ZONE states
 N_TWO_ZONE = 10
 N_SINGLE_ZONE = 2
+
+# ---- scalar parameter vector P (filled by camless.engine.params.EngineModel.pack)
+(I_DTDTHETA,    # dt/dtheta = 1/(6 N) [s/CAD]
+ I_OMEGA,       # crank speed [rad/s]
+ I_A,           # crank radius a [m]
+ I_L,           # connecting rod l [m]
+ I_VD,          # displacement V_d [m^3]
+ I_RC,          # compression ratio r_c [-]
+ I_BORE,        # bore B, Woschni's length L of (2.9) [m]
+ I_R,           # gas constant R [J/(kg K)]
+ I_GAMMA,       # heat-capacity ratio gamma [-]
+ I_CD,          # discharge coefficient C_d of (2.10)-(2.11) [-]
+ I_ALPHA,       # Woschni factor alpha of (2.9) [-]
+ I_WCHAR,       # characteristic velocity omega of (2.9) [m/s]
+ I_PUNIT,       # pressure unit of (2.9) [Pa]
+ I_TWALL,       # wall temperature [K]
+ I_PIM,         # intake manifold pressure [Pa]
+ I_TIM,         # intake manifold temperature [K]
+ I_PEM,         # exhaust manifold pressure [Pa]
+ I_TEM,         # exhaust manifold temperature [K]
+ I_ETA,         # mixing parameter eta of (2.24) [-]
+ I_M2FLOOR,     # unmixed-zone mass floor [kg]
+ I_RLIN,        # pressure ratio where Phi of (2.12) turns linear [-]
+ I_EVMIX,       # 1: exhaust back-flow into the mixed zone, 0: into the unmixed zone
+ ) = range(22)
+NP = 22
+
+# ---- valve table VAL, one row per valve
+(V_OPEN,        # opening angle [CAD]
+ V_CLOSE,       # closing angle [CAD]
+ V_LIFT,        # plateau lift [m]
+ V_RAMP,        # ramp length [CAD]
+ V_DIAM,        # valve diameter [m]
+ V_KIND,        # 0 intake, 1 exhaust
+ ) = range(6)
+NVAL = 6
 
 
 @njit(cache=True)
@@ -63,13 +80,14 @@ def valve_flows(theta, m, T, P, VAL, mdot, vel):
     R = P[I_R]
     p = m * R * T / V
     for k in range(VAL.shape[0]):
-        lift = _lift_scalar(theta, VAL[k, 0], VAL[k, 1], VAL[k, 2], VAL[k, 3])
+        lift = _lift_scalar(theta, VAL[k, V_OPEN], VAL[k, V_CLOSE], VAL[k, V_LIFT],
+                            VAL[k, V_RAMP])
         if lift <= 0.0:
             mdot[k] = 0.0
             vel[k] = 0.0
             continue
-        area = math.pi * VAL[k, 4] * lift
-        if VAL[k, 5] == 0.0:
+        area = flow_area(VAL[k, V_DIAM], lift)
+        if VAL[k, V_KIND] == 0.0:
             pm, tm = P[I_PIM], P[I_TIM]
         else:
             pm, tm = P[I_PEM], P[I_TEM]
@@ -93,9 +111,10 @@ def rhs(theta, y, P, VAL, dy):
     m = y[0]
     T = y[1]
     p = m * R * T / V
-    hA = woschni_coefficient(P[I_ALPHA], P[I_BORE], p, T, P[I_WCHAR], P[I_PUNIT]) * area_w
+    h = woschni_coefficient(P[I_ALPHA], P[I_BORE], p, T, P[I_WCHAR], P[I_PUNIT])  # (2.9)
+    hA = h * area_w
     Tw = P[I_TWALL]
-    Q = -hA * (T - Tw)                                   # (2.8)
+    Q = wall_heat_rate(h, area_w, T, Tw)                 # (2.8)
     min_iv = 0.0
     min_ev = 0.0
     h_iv = 0.0
@@ -104,11 +123,12 @@ def rhs(theta, y, P, VAL, dy):
     jet = 0.0
     infl = 0.0
     for k in range(VAL.shape[0]):
-        lift = _lift_scalar(theta, VAL[k, 0], VAL[k, 1], VAL[k, 2], VAL[k, 3])
+        lift = _lift_scalar(theta, VAL[k, V_OPEN], VAL[k, V_CLOSE], VAL[k, V_LIFT],
+                            VAL[k, V_RAMP])
         if lift <= 0.0:
             continue
-        area = math.pi * VAL[k, 4] * lift
-        intake = VAL[k, 5] == 0.0
+        area = flow_area(VAL[k, V_DIAM], lift)
+        intake = VAL[k, V_KIND] == 0.0
         if intake:
             pm, tm = P[I_PIM], P[I_TIM]
         else:
@@ -130,7 +150,7 @@ def rhs(theta, y, P, VAL, dy):
           + (infl + mout * (g - 1.0) * T) / m)
     dy[0] = dm * s
     dy[1] = dT * s
-    if y.size == 2:
+    if y.size == N_SINGLE_ZONE:
         return
     dp = (dm * R * T + m * R * dT - p * dVdt) / V        # (2.7)
     m1 = y[2]

@@ -36,7 +36,9 @@ What is shared with the single-zone model
 
 * geometry (:func:`~camless.engine.geometry.cylinder_volume`,
   :func:`~camless.engine.geometry.piston_velocity`, :func:`~camless.engine.geometry.wall_area`,
-  tested separately), the valve lift profiles and the curtain area pi D L(theta) of (2.10);
+  tested separately), the valve lift profiles and the flow area of (2.10) (the curtain
+  pi D L(theta), capped by the port pi D^2/4 above L/D = 1/4:
+  :func:`camless.engine.valves.flow_area`);
 * the structure m_dot = C_d A_c x (ideal nozzle flux) of (2.10) with one C_d for all valves,
   and the parameter values: C_d, alpha, the Woschni characteristic velocity
   (``model.characteristic_velocity_m_s``) and pressure unit, the operating point and the
@@ -307,10 +309,9 @@ def simulate_cantera(model: EngineModel, properties: str = "variable",
 
     def valve_rate(valve, t: float) -> float:
         """Real-gas nozzle flow of one valve, positive into the cylinder [kg/s]."""
-        lift = float(valve.lift(theta_of(t)))
-        if lift <= 0.0:
+        area = float(valve.flow_area(theta_of(t)))
+        if area <= 0.0:
             return 0.0
-        area = math.pi * valve.diameter_m * lift
         pm, tm = manifolds[valve.kind]
         pc, tc = cyl_phase.P, cyl_phase.T
         if pm >= pc:

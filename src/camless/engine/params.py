@@ -16,6 +16,38 @@ from typing import Any
 import numpy as np
 
 from camless.configcheck import ConfigError
+from camless.engine._kernels import (
+    I_A,
+    I_ALPHA,
+    I_BORE,
+    I_CD,
+    I_DTDTHETA,
+    I_ETA,
+    I_EVMIX,
+    I_GAMMA,
+    I_L,
+    I_M2FLOOR,
+    I_OMEGA,
+    I_PEM,
+    I_PIM,
+    I_PUNIT,
+    I_R,
+    I_RC,
+    I_RLIN,
+    I_TEM,
+    I_TIM,
+    I_TWALL,
+    I_VD,
+    I_WCHAR,
+    NP,
+    NVAL,
+    V_CLOSE,
+    V_DIAM,
+    V_KIND,
+    V_LIFT,
+    V_OPEN,
+    V_RAMP,
+)
 from camless.engine.checks import VALVE_NAMES
 from camless.engine.gas import IdealGas
 from camless.engine.geometry import EngineGeometry, cylinder_volume
@@ -171,10 +203,12 @@ class EngineModel:
         return model
 
     def breakpoints_cad(self) -> np.ndarray:
-        """Valve events and ramp ends inside the window, where the lift's 2nd derivative jumps."""
+        """Valve events and ramp ends inside the window, where the lift's 2nd derivative jumps,
+        and the angles where the flow area switches between curtain and port (a kink)."""
         pts = []
         for v in self.valves:
             pts += [v.open_cad, v.open_cad + v.ramp_cad, v.close_cad - v.ramp_cad, v.close_cad]
+            pts += list(v.port_limited_cad())
         pts = np.unique(np.asarray(pts, dtype=float))
         return pts[(pts > self.initial.theta_cad) & (pts < self.theta_end_cad)]
 
@@ -204,8 +238,11 @@ class EngineModel:
         P[I_M2FLOOR] = self.unmixed_mass_floor_rel * self.initial_mass_kg
         P[I_RLIN] = self.flow.linear_pressure_ratio
         P[I_EVMIX] = 1.0 if self.ev_inflow_to_mixed else 0.0
-        VAL = np.array([[v.open_cad, v.close_cad, v.max_lift_m, v.ramp_cad, v.diameter_m,
-                         float(v.kind)] for v in self.valves], dtype=float).reshape(-1, 6)
+        VAL = np.zeros((len(self.valves), NVAL))
+        for k, v in enumerate(self.valves):
+            VAL[k, V_OPEN], VAL[k, V_CLOSE] = v.open_cad, v.close_cad
+            VAL[k, V_LIFT], VAL[k, V_RAMP] = v.max_lift_m, v.ramp_cad
+            VAL[k, V_DIAM], VAL[k, V_KIND] = v.diameter_m, float(v.kind)
         return P, VAL
 
     @property
@@ -220,10 +257,6 @@ class EngineModel:
                 / (self.gas.R_J_per_kgK * self.initial.T_K))
 
 
-# packed-parameter layout (compile-time constants of the kernels)
-(I_DTDTHETA, I_OMEGA, I_A, I_L, I_VD, I_RC, I_BORE, I_R, I_GAMMA, I_CD, I_ALPHA, I_WCHAR,
- I_PUNIT, I_TWALL, I_PIM, I_TIM, I_PEM, I_TEM, I_ETA, I_M2FLOOR, I_RLIN, I_EVMIX) = range(22)
-NP = 22
 
 
 # ----------------------------------------------------------------------------- config

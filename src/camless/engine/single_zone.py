@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from camless.engine._kernels import valve_flows
+from camless.engine._kernels import N_SINGLE_ZONE, valve_flows
 from camless.engine.geometry import cylinder_volume
 from camless.engine.params import EngineModel
 from camless.engine.solver import SolverOptions, integrate, output_grid
@@ -80,7 +80,8 @@ def simulate_single_zone(model: EngineModel, theta_out: np.ndarray | None = None
     theta = output_grid(model) if theta_out is None else np.asarray(theta_out, dtype=float)
     if abs(theta[0] - model.initial.theta_cad) > 1e-12:
         raise ValueError("theta_out must start at the initial crank angle")
-    y0 = np.array([model.initial_mass_kg, model.initial.T_K])
+    y0 = np.zeros(N_SINGLE_ZONE)
+    y0[0], y0[1] = model.initial_mass_kg, model.initial.T_K
     Y, nsteps, nrhs = integrate(model, y0, theta, 0.0, options, case)
     V = cylinder_volume(theta, model.geometry)
     m, T = Y[:, 0], Y[:, 1]

@@ -26,10 +26,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from camless.engine._kernels import N_TWO_ZONE, rhs
+from camless.engine._kernels import I_M2FLOOR, N_TWO_ZONE, rhs
 from camless.engine.geometry import cylinder_volume, wall_area
-from camless.engine.heat_transfer import woschni_coefficient
-from camless.engine.params import I_M2FLOOR, EngineModel
+from camless.engine.heat_transfer import wall_heat_rate, woschni_coefficient
+from camless.engine.params import EngineModel
 from camless.engine.single_zone import valve_flow_traces
 from camless.engine.solver import SolverOptions, integrate, output_grid
 
@@ -189,11 +189,13 @@ def sigma_form_derivatives(model: EngineModel, eta: float, theta_cad: float,
     mt *= fl
     H1 = (h_in1 + mt * cp * T2 + mout * (m1 / m) * cp * T1) * s
     H2 = (h_in2 - mt * cp * T2 + mout * (m2 / m) * cp * T2) * s
-    hA = woschni_coefficient(model.heat.alpha, model.geometry.bore_m, p, T,
-                             model.characteristic_velocity_m_s, model.heat.pressure_unit_Pa
-                             ) * float(wall_area(theta_cad, model.geometry))
-    Q1 = -(m1 / m) * hA * (T1 - model.conditions.T_wall_K) * s                # (2.17), (2.22)
-    Q2 = -(m2 / m) * hA * (T2 - model.conditions.T_wall_K) * s                # (2.21), (2.23)
+    h = woschni_coefficient(model.heat.alpha, model.geometry.bore_m, p, T,
+                            model.characteristic_velocity_m_s, model.heat.pressure_unit_Pa)
+    A = float(wall_area(theta_cad, model.geometry))
+    Tw = model.conditions.T_wall_K
+    # assignment rule (2.22)/(2.23): h_i A_i = (m_i/m_cyl) h_cyl A_cyl
+    Q1 = wall_heat_rate(h, m1 / m * A, T1, Tw) * s                            # (2.17)
+    Q2 = wall_heat_rate(h, m2 / m * A, T2, Tw) * s                            # (2.21)
     sigma = np.array([[m1 * cv, 0, p, 0],                                     # (2.26)
                       [0, m2 * cv, 0, p],
                       [m1 * R, 0, -p, 0],

@@ -1,8 +1,17 @@
-"""Valve lift profiles and compressible orifice flow, thesis eqs. (2.10)-(2.12).
+"""Valve lift profiles, flow area and compressible orifice flow, thesis eqs. (2.10)-(2.12).
 
 Each of the four valves (two intake, two exhaust) has its own lift profile.  The thesis gives the
 timing (EVO, EVC, IVO, IVC) but not the lift curve; we use a C^1 profile made of two
 raised-cosine ramps and a plateau, parameterized by maximum lift and ramp length (config).
+
+Flow area.  (2.10) uses the curtain area A_c = pi D L, the lateral surface of the cylinder
+between valve head and seat.  It limits the flow only while it is smaller than the port,
+pi D^2/4, i.e. up to L/D = 1/4; above that the port throat limits it (Heywood, *Internal
+Combustion Engine Fundamentals*, ch. 6, flow through poppet valves).  :func:`flow_area` is therefore
+min(pi D L, pi D^2/4): (2.10) unchanged where the curtain limits, the port above.  Chosen: D is
+the valve diameter of Table 2.1 in both terms and no valve-stem area is subtracted from the
+port: Table 2.1 gives no stem or seat diameter, and a typical 6-7 mm stem would take 3-5 % off
+the port area of the 30-34 mm valves -- a number we could not source for the thesis's engine.
 """
 
 from __future__ import annotations
@@ -18,8 +27,10 @@ __all__ = [
     "EXHAUST",
     "ValveProfile",
     "critical_pressure_ratio",
+    "flow_area",
     "flow_function",
     "orifice_flow",
+    "port_limited_lift_cad",
     "valve_lift",
 ]
 
@@ -44,7 +55,7 @@ class ValveProfile:
     ramp_cad : float
         Length of each raised-cosine ramp [CAD]; ``2 * ramp_cad <= close_cad - open_cad``.
     diameter_m : float
-        Valve (head) diameter used for the curtain area pi D L [m].
+        Valve diameter D of the curtain area pi D L and the port area pi D^2/4 [m].
     """
 
     name: str
@@ -73,6 +84,21 @@ class ValveProfile:
     def curtain_area(self, theta_cad):
         """Curtain area A_c = pi D L(theta) of (2.10) [m^2]."""
         return math.pi * self.diameter_m * self.lift(theta_cad)
+
+    @property
+    def port_area_m2(self) -> float:
+        """Port area pi D^2/4 [m^2], the flow area above L/D = 1/4."""
+        return 0.25 * math.pi * self.diameter_m ** 2
+
+    def flow_area(self, theta_cad):
+        """Flow area min(pi D L(theta), pi D^2/4) used in (2.10) [m^2] (see :func:`flow_area`)."""
+        return np.minimum(self.curtain_area(theta_cad), self.port_area_m2)
+
+    def port_limited_cad(self) -> tuple[float, ...]:
+        """Crank angles where the limiting area switches between curtain and port (where the
+        flow area has a kink), or ``()`` when the lift never reaches D/4 [CAD]."""
+        return port_limited_lift_cad(self.open_cad, self.close_cad, self.max_lift_m,
+                                     self.ramp_cad, self.diameter_m)
 
     def shifted(self, delta_cad: float, name: str | None = None) -> ValveProfile:
         """The same profile moved by ``delta_cad`` (positive = retard)."""
@@ -119,6 +145,40 @@ def valve_lift(theta_cad, t_open, t_close, lmax, ramp):
     for i in range(flat.size):
         out[i] = _lift_scalar(flat[i], t_open, t_close, lmax, ramp)
     return out.reshape(theta_cad.shape)
+
+
+@njit(cache=True)
+def flow_area(diameter_m, lift_m):
+    """Valve flow area [m^2]: the curtain pi D L of (2.10), capped by the port pi D^2/4.
+
+    Parameters
+    ----------
+    diameter_m : float
+        Valve diameter D [m].
+    lift_m : float
+        Valve lift L [m].
+
+    Returns
+    -------
+    float
+        ``min(pi D L, pi D^2 / 4)``: the curtain limits up to L/D = 1/4, the port above
+        (continuous at the switch, with a kink in dA/dL).
+    """
+    return math.pi * diameter_m * min(lift_m, 0.25 * diameter_m)
+
+
+def port_limited_lift_cad(open_cad: float, close_cad: float, max_lift_m: float,
+                          ramp_cad: float, diameter_m: float) -> tuple[float, ...]:
+    """Angles on the two raised-cosine ramps where the lift crosses D/4 [CAD].
+
+    Empty when ``max_lift_m <= diameter_m / 4`` (the curtain limits throughout).  On the
+    opening ramp L = (L_max/2)(1 - cos(pi x / ramp)) = D/4 at
+    x = (ramp/pi) arccos(1 - D/(2 L_max)); the closing ramp is its mirror image.
+    """
+    if max_lift_m <= 0.25 * diameter_m:
+        return ()
+    x = ramp_cad / math.pi * math.acos(1.0 - diameter_m / (2.0 * max_lift_m))
+    return (open_cad + x, close_cad - x)
 
 
 @njit(cache=True)
@@ -173,7 +233,7 @@ def orifice_flow(cd, area, p_man, t_man, p_cyl, t_cyl, R, gamma, r_lin):
     cd : float
         Discharge coefficient C_d.
     area : float
-        Curtain area A_c [m^2].
+        Flow area [m^2] (:func:`flow_area`: the curtain A_c of (2.10) up to L/D = 1/4).
     p_man, t_man : float
         Manifold pressure [Pa] and temperature [K].
     p_cyl, t_cyl : float
