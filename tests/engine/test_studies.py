@@ -71,10 +71,45 @@ def test_thesis_conclusions_hold_for_nominal_profile(model, options, studies, co
 
 
 def test_sensitivity_grid_skips_infeasible_profiles(model, options, studies):
-    small = {"intake_sync": studies["intake_sync"]}
-    rows = sensitivity_grid(model, small, 8.0, [6e-3, 10e-3], [20.0, 70.0], options)
-    assert [(r[0], r[1]) for r in rows] == [(6e-3, 20.0), (10e-3, 20.0)]
-    assert set(rows[0][2]) == {"intake_sync/synchronous", "intake_sync/asynchronous"}
+    cases = studies["intake_sync"]
+    grid = sensitivity_grid(model, cases, 8.0, [6e-3, 10e-3], [20.0, 70.0], options)
+    assert grid.labels == ["intake_sync/synchronous", "intake_sync/asynchronous"]
+    np.testing.assert_array_equal(grid.feasible, [[True, False], [True, False]])
+    assert grid.status[0][0] == "ok" and grid.status[1][1].startswith("infeasible: ")
+    for k, v in grid.values.items():
+        assert v.shape == (2, 2, 2)
+        assert np.isfinite(v[:, 0]).all() and np.isnan(v[:, 1]).all(), k
+    # each cell is the two-zone run of that profile and case
+    direct = summarize(run_case(with_lift_profile(model, 10e-3, 20.0), cases[1], 8.0, options,
+                                flows=False))
+    assert grid.values["m2_ivc_kg"][1, 0, 1] == direct.m2_ivc_kg
+    assert grid.values["mixing_degree"][1, 0, 1] == direct.mixing_degree
+
+
+def test_sensitivity_grid_reports_solver_failures(model, studies):
+    from camless.engine.solver import SolverOptions
+
+    grid = sensitivity_grid(model, studies["intake_sync"][:1], 8.0, [8e-3], [30.0],
+                            SolverOptions(max_steps=100))
+    assert grid.feasible[0, 0] and np.isnan(grid.values["mixing_degree"]).all()
+    assert "intake_sync/synchronous" in grid.status[0][0] and "CAD" in grid.status[0][0]
+
+
+def test_calibrated_engine_from_config(tmp_path, root, config):
+    from camless.artifacts import ArtifactError, Data, write_artifact
+    from camless.engine.calibration import calibrated_engine_from_config
+
+    eng = config["engine"]
+    path = tmp_path / "calibration.h5"
+    write_artifact(path, stage="engine_calibration", params={"x": 1},
+                   data={"Cd": Data(0.81, "1"), "alpha": Data(2.3, "1")})
+    e = calibrated_engine_from_config(eng, path, root)
+    assert (e.model.flow.Cd, e.model.heat.alpha) == (0.81, 2.3) == (e.Cd, e.alpha)
+    assert e.options.rtol == eng["solver"]["rtol"] and len(e.calibration_sha256) == 64
+    write_artifact(tmp_path / "other.h5", stage="engine_eta_sweep", params={},
+                   data={"Cd": Data(0.81, "1")})
+    with pytest.raises(ArtifactError, match="other.h5"):
+        calibrated_engine_from_config(eng, tmp_path / "other.h5", root)
 
 
 def test_claim_functions_can_fail():

@@ -10,9 +10,11 @@ ENG_MODEL = {k: ENG[k] for k in ("table", "speed_rpm", "manifold", "gas", "wosch
                                  "initial", "theta_end_cad", "output_step_cad", "twozone",
                                  "valves", "solver")}
 ENG_STUDIES = list(ENG["studies"])
-ENG_FIGURES = {"intake_timing": ("2_12", "Fig. 2.12: intake valve timing shift"),
-               "exhaust_timing": ("2_13", "Fig. 2.13: exhaust valve timing shift"),
-               "intake_sync": ("2_14", "Fig. 2.14: synchronous vs asynchronous intake")}
+# study: (figure, title, panel (a) layout: intake | exhaust lifts, or one panel per case)
+ENG_FIGURES = {"intake_timing": ("2_12", "Fig. 2.12: intake valve timing shift", "by_kind"),
+               "exhaust_timing": ("2_13", "Fig. 2.13: exhaust valve timing shift", "by_kind"),
+               "intake_sync": ("2_14", "Fig. 2.14: synchronous vs asynchronous intake",
+                               "by_case")}
 ENG_LIFTS_MM, ENG_RAMPS_CAD = sensitivity_axes(ENG["sensitivity"])
 ENG_LIFT_BATCHES = list(range(len(ENG_LIFTS_MM)))
 
@@ -155,7 +157,7 @@ rule engine_study:
         "../scripts/engine_study.py"
 
 
-for _study, (_fig, _title) in ENG_FIGURES.items():
+for _study, (_fig, _title, _panels) in ENG_FIGURES.items():
 
     rule:
         name:
@@ -173,6 +175,7 @@ for _study, (_fig, _title) in ENG_FIGURES.items():
             ),
         params:
             title=f"{_title} (thesis)",
+            lift_panels=_panels,
             code=code_hash("plot_engine_study.py"),
         log:
             log_path("engine", f"plot_{_study}"),
@@ -220,12 +223,6 @@ rule engine_sensitivity_table:
             category="Chapter 2: engine",
             subcategory="Valve-timing studies",
         ),
-        png=report(
-            f"{RESULTS}/engine/fig_sensitivity.png",
-            caption="../report/engine_sensitivity.rst",
-            category="Chapter 2: engine",
-            subcategory="Valve-timing studies",
-        ),
     params:
         code=code_hash("engine_sensitivity_table.py"),
     log:
@@ -236,6 +233,32 @@ rule engine_sensitivity_table:
         "../envs/camless.yaml"
     script:
         "../scripts/engine_sensitivity_table.py"
+
+
+rule plot_engine_sensitivity:
+    """Map of which sec. 2.4 conclusion holds for which lift profile, with each cell's value
+    and the verdicts the port limit of the flow area flips."""
+    message:
+        "Engine: lift-profile sensitivity map"
+    input:
+        table=rules.engine_sensitivity_table.output.h5,
+    output:
+        report(
+            f"{RESULTS}/engine/fig_sensitivity.png",
+            caption="../report/engine_sensitivity.rst",
+            category="Chapter 2: engine",
+            subcategory="Valve-timing studies",
+        ),
+    params:
+        code=code_hash("plot_engine_sensitivity.py"),
+    log:
+        log_path("engine", "plot_sensitivity"),
+    benchmark:
+        bench_path("engine", "plot_sensitivity")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/plot_engine_sensitivity.py"
 
 
 rule claims_engine:
@@ -263,6 +286,7 @@ rule claims_engine:
 ALL_TARGETS.extend(rules.plot_engine_calibration.output)
 ALL_TARGETS.extend(rules.plot_engine_eta_sweep.output)
 ALL_TARGETS.extend(f"{RESULTS}/engine/fig_{fig}_{study}.png"
-                   for study, (fig, _) in ENG_FIGURES.items())
+                   for study, (fig, _, _) in ENG_FIGURES.items())
 ALL_TARGETS.extend(rules.engine_sensitivity_table.output)
+ALL_TARGETS.extend(rules.plot_engine_sensitivity.output)
 CLAIM_STRANDS.append("engine")

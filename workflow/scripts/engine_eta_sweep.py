@@ -3,19 +3,16 @@
 
 import numpy as np
 
-from camless.artifacts import Data, read_artifact, write_artifact
-from camless.engine.params import model_from_config
-from camless.engine.solver import SolverOptions, output_grid
+from camless.artifacts import Data, write_artifact
+from camless.engine.calibration import calibrated_engine_from_config
+from camless.engine.solver import output_grid
 from camless.engine.studies import eta_sweep
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
-    cal = read_artifact(snakemake.input.calibration, stage="engine_calibration",
-                        require=["Cd", "alpha"])
-    cd, alpha = float(cal["Cd"]), float(cal["alpha"])
-    model = model_from_config(science["model"]).with_(Cd=cd, alpha=alpha)
-    opts = SolverOptions.from_config(science["model"]["solver"])
+    engine = calibrated_engine_from_config(science["model"], snakemake.input.calibration)
+    model, opts, cd, alpha = engine.model, engine.options, engine.Cd, engine.alpha
     etas = np.asarray(science["eta_sweep"]["etas"], dtype=float)
     theta = output_grid(model, science["model"]["output_step_cad"])
     runs = eta_sweep(model, etas, opts, theta)
@@ -23,7 +20,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         log.info("eta = %g: mixing degree %.6f", r.eta, r.mixing_degree)
     stack = {k: np.array([getattr(r, k) for r in runs]) for k in
              ("m1_kg", "m2_kg", "T1_K", "T2_K", "V1_m3", "V2_m3", "mt_kg")}
-    science["calibration_params_sha256"] = cal.attrs["params_sha256"]
+    science["calibration_params_sha256"] = engine.calibration_sha256
     write_artifact(
         snakemake.output[0], stage=snakemake.rule, params=science,
         code_sha256=snakemake.params.code,

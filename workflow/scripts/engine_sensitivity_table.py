@@ -1,5 +1,6 @@
 """The lift-profile sensitivity table: does each sec. 2.4 conclusion survive every (max lift,
-ramp)?  -> results/engine/sensitivity.h5, sensitivity.csv, fig_sensitivity.png."""
+ramp), and does its verdict rest on the port limit of the flow area?
+-> results/engine/sensitivity.h5, sensitivity.csv (the map is drawn by plot_engine_sensitivity)."""
 
 import csv
 
@@ -7,56 +8,72 @@ import numpy as np
 
 from camless.artifacts import Data, read_artifact, write_artifact
 from camless.engine.claims import study_claims
-from camless.plots import save_figure
-from camless.plots.engine import plot_sensitivity
+from camless.engine.studies import SENSITIVITY_FIELDS
 from camless.runlog import stage_log
 
-FIELDS = ["mixing_degree", "m2_ivo_kg", "T2_ivo_K", "m2_ivc_kg"]
+VARIANTS = {"": "port-limited flow area", "curtain_only/": "curtain area at every lift"}
+
+
+def verdicts(art, prefix, j):
+    """(claims, ok) of ramp j of one batch for one flow-area variant."""
+    arrays = [art[f"{prefix}{k}"][j] for k in SENSITIVITY_FIELDS]
+    ok = bool(art["feasible"][j]) and all(np.isfinite(a).all() for a in arrays)
+    labels = list(art["case"])
+    return study_claims(labels, *(a if ok else np.ones(len(labels)) for a in arrays)), ok
+
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
-    batches = [read_artifact(p, stage="engine_sensitivity",
-                             require=["max_lift_mm", "ramp_cad", "case", "feasible",
-                                      "status"] + FIELDS)
+    need = ["max_lift_mm", "ramp_cad", "case", "feasible", "status"]
+    need += [f"{v}{k}" for v in VARIANTS for k in SENSITIVITY_FIELDS]
+    batches = [read_artifact(p, stage="engine_sensitivity", require=need)
                for p in snakemake.input.batches]
     batches.sort(key=lambda a: float(a["max_lift_mm"]))
     lifts = np.array([float(a["max_lift_mm"]) for a in batches])
     ramps = batches[0]["ramp_cad"]
+    first, _ = verdicts(batches[0], "", 0)
+    names = [c.claim_id for c in first]
+    shape = (len(names), lifts.size, ramps.size)
+    holds = {v: np.full(shape, np.nan) for v in VARIANTS}
+    values = {v: np.full(shape, np.nan) for v in VARIANTS}
     rows = []
-    names: list[str] = []
-    holds = None
-    values = None
     for i, art in enumerate(batches):
-        labels = list(art["case"])
         for j, ramp in enumerate(art["ramp_cad"]):
             feasible = bool(art["feasible"][j])
-            ok = feasible and all(np.isfinite(art[k][j]).all() for k in FIELDS)
-            if feasible and not ok:
-                log.error("lift %g mm, ramp %g CAD: %s", lifts[i], ramp, art["status"][j])
-            claims = study_claims(labels, *(art[k][j] if ok else np.ones(len(labels))
-                                            for k in FIELDS))
-            if holds is None:
-                names = [c.claim_id for c in claims]
-                holds = np.full((len(names), lifts.size, ramps.size), np.nan)
-                values = np.full_like(holds, np.nan)
-            for c_i, c in enumerate(claims):
-                if ok:
-                    holds[c_i, i, j] = float(c.holds)
-                    values[c_i, i, j] = c.value
-                rows.append({"max_lift_mm": lifts[i], "ramp_cad": float(ramp), "claim": c.claim_id,
-                             "quantity": c.quantity, "value": c.value if ok else float("nan"),
-                             "unit": c.unit, "expected": c.thesis_value,
-                             "holds": (str(c.holds) if ok else
-                                       "solver failed" if feasible else "infeasible")})
+            per = {}
+            for v in VARIANTS:
+                claims, ok = verdicts(art, v, j)
+                if feasible and not ok:
+                    log.error("lift %g mm, ramp %g CAD (%s): %s", lifts[i], ramp, VARIANTS[v],
+                              art["status"][j])
+                for c_i, c in enumerate(claims):
+                    if ok:
+                        holds[v][c_i, i, j] = float(c.holds)
+                        values[v][c_i, i, j] = c.value
+                per[v] = (claims, ok)
+            for c_i, c in enumerate(per[""][0]):
+                row = {"max_lift_mm": lifts[i], "ramp_cad": float(ramp), "claim": c.claim_id,
+                       "quantity": c.quantity, "unit": c.unit, "expected": c.thesis_value}
+                for v, tag in (("", ""), ("curtain_only/", "_curtain_only")):
+                    claims, ok = per[v]
+                    row[f"value{tag}"] = claims[c_i].value if ok else float("nan")
+                    row[f"holds{tag}"] = (str(claims[c_i].holds) if ok else
+                                          "solver failed" if feasible else "infeasible")
+                rows.append(row)
+    changed = (np.isfinite(holds[""]) & np.isfinite(holds["curtain_only/"])
+               & (holds[""] != holds["curtain_only/"]))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rel = np.abs(values[""] / values["curtain_only/"] - 1.0)
     for c_i, name in enumerate(names):
-        h = holds[c_i]
-        log.info("%s holds on %d of %d lift profiles that are feasible and solved", name,
-                 int(np.nansum(h)), int(np.isfinite(h).sum()))
+        h = holds[""][c_i]
+        log.info("%s holds on %d of %d lift profiles that are feasible and solved; the port "
+                 "limit changes %d verdicts and the value by up to %.3g %%", name,
+                 int(np.nansum(h)), int(np.isfinite(h).sum()), int(changed[c_i].sum()),
+                 100 * float(np.nanmax(rel[c_i])) if np.isfinite(rel[c_i]).any() else np.nan)
     with open(snakemake.output.csv, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-    save_figure(plot_sensitivity(lifts, ramps, names, holds), snakemake.output.png)
     write_artifact(
         snakemake.output.h5, stage=snakemake.rule,
         params={"inputs": [a.attrs["params_sha256"] for a in batches]},
@@ -65,10 +82,20 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
             "max_lift_mm": Data(lifts, "mm", "maximum lifts (rows)"),
             "ramp_cad": Data(ramps, "CAD", "ramp lengths (columns)"),
             "claim": Data(names, "", "sec. 2.4 conclusions"),
-            "holds": Data(holds, "1", "1 holds, 0 fails, nan infeasible or unsolved "
+            "quantity": Data([c.quantity for c in first], "", "the value behind each verdict"),
+            "unit": Data([c.unit for c in first], "", "unit of each claim's value"),
+            "expected": Data([c.thesis_value for c in first], "", "what the thesis says"),
+            "holds": Data(holds[""], "1", "1 holds, 0 fails, nan infeasible or unsolved "
                           "(claim, lift, ramp)"),
-            "value": Data(values, "", "claim value (units in the CSV) (claim, lift, ramp)"),
-            "fraction_holding": Data(np.nanmean(holds, axis=(1, 2)), "1",
+            "value": Data(values[""], "", "claim value (units in 'unit') (claim, lift, ramp)"),
+            "curtain_only/holds": Data(holds["curtain_only/"], "1",
+                                       "verdicts with the curtain area at every lift"),
+            "curtain_only/value": Data(values["curtain_only/"], "",
+                                       "claim values with the curtain area at every lift"),
+            "verdict_changed": Data(changed, "", "the port limit flips the verdict "
+                                    "(claim, lift, ramp)"),
+            "value_change_rel": Data(rel, "1", "|value / curtain-only value - 1|"),
+            "fraction_holding": Data(np.nanmean(holds[""], axis=(1, 2)), "1",
                                      "fraction of feasible, solved profiles where each claim "
                                      "holds"),
         },

@@ -3,9 +3,9 @@
 
 import numpy as np
 
-from camless.artifacts import Data, read_artifact, write_artifact
-from camless.engine.params import model_from_config
-from camless.engine.solver import EngineSolverError, SolverOptions
+from camless.artifacts import Data, write_artifact
+from camless.engine.calibration import calibrated_engine_from_config
+from camless.engine.solver import EngineSolverError
 from camless.engine.studies import (
     apply_case,
     common_grid,
@@ -26,11 +26,8 @@ SCALARS = {"mixing_degree": "1", "m2_ivo_kg": "kg", "T2_ivo_K": "K", "m2_ivc_kg"
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
     study = science["study"]
-    cal = read_artifact(snakemake.input.calibration, stage="engine_calibration",
-                        require=["Cd", "alpha"])
-    model = model_from_config(science["model"]).with_(Cd=float(cal["Cd"]),
-                                                      alpha=float(cal["alpha"]))
-    opts = SolverOptions.from_config(science["model"]["solver"])
+    engine = calibrated_engine_from_config(science["model"], snakemake.input.calibration)
+    model, opts = engine.model, engine.options
     eta = float(science["model"]["twozone"]["eta"])
     cases = studies_from_config({study: {"cases": science["cases"]}})[study]
     theta = common_grid(model, cases, science["model"]["output_step_cad"])
@@ -61,7 +58,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                  summ.m2_ivc_kg * 1e6)
     if not valid.any():
         raise RuntimeError(f"engine study {study!r}: every case failed: {status}")
-    science["calibration_params_sha256"] = cal.attrs["params_sha256"]
+    science["calibration_params_sha256"] = engine.calibration_sha256
     data = {
         "theta_cad": Data(theta, "CAD", "crank angle"),
         "case": Data([c.name for c in cases], "", "case names"),

@@ -13,5 +13,5 @@ with stage_log(snakemake.log[0], snakemake.rule):
     fig = plot_valve_study(art["theta_cad"], list(art["case"]), list(art["valve_names"]),
                            art["lift_mm"], art["m1_kg"], art["m2_kg"], art["T1_K"], art["T2_K"],
                            art["summary/mixing_degree"], snakemake.params.title,
-                           (ivo - 10.0, 200.0))
+                           (ivo - 10.0, 200.0), lift_panels=snakemake.params.lift_panels)
     save_figure(fig, snakemake.output[0])

@@ -26,7 +26,7 @@ from numba import njit
 
 from camless.engine.geometry import _volume, _volume_per_rad, _wall_area
 from camless.engine.heat_transfer import wall_heat_rate, woschni_coefficient
-from camless.engine.valves import _lift_scalar, flow_area, orifice_flow
+from camless.engine.valves import _lift_scalar, curtain_area_m2, flow_area, orifice_flow
 
 # ---- state layout: the single-zone kernel integrates the first N_SINGLE_ZONE states
 N_TWO_ZONE = 10
@@ -55,8 +55,9 @@ N_SINGLE_ZONE = 2
  I_M2FLOOR,     # unmixed-zone mass floor [kg]
  I_RLIN,        # pressure ratio where Phi of (2.12) turns linear [-]
  I_EVMIX,       # 1: exhaust back-flow into the mixed zone, 0: into the unmixed zone
- ) = range(22)
-NP = 22
+ I_PORTCAP,     # 1: flow area min(curtain, port); 0: the curtain of (2.10) at every lift
+ ) = range(23)
+NP = 23
 
 # ---- valve table VAL, one row per valve
 (V_OPEN,        # opening angle [CAD]
@@ -67,6 +68,14 @@ NP = 22
  V_KIND,        # 0 intake, 1 exhaust
  ) = range(6)
 NVAL = 6
+
+
+@njit(cache=True)
+def _area(P, VAL, k, lift):
+    """Flow area of valve ``k`` at ``lift`` [m^2]: capped by the port unless I_PORTCAP is 0."""
+    if P[I_PORTCAP] != 0.0:
+        return flow_area(VAL[k, V_DIAM], lift)
+    return curtain_area_m2(VAL[k, V_DIAM], lift)
 
 
 @njit(cache=True)
@@ -86,7 +95,7 @@ def valve_flows(theta, m, T, P, VAL, mdot, vel):
             mdot[k] = 0.0
             vel[k] = 0.0
             continue
-        area = flow_area(VAL[k, V_DIAM], lift)
+        area = _area(P, VAL, k, lift)
         if VAL[k, V_KIND] == 0.0:
             pm, tm = P[I_PIM], P[I_TIM]
         else:
@@ -127,7 +136,7 @@ def rhs(theta, y, P, VAL, dy):
                             VAL[k, V_RAMP])
         if lift <= 0.0:
             continue
-        area = flow_area(VAL[k, V_DIAM], lift)
+        area = _area(P, VAL, k, lift)
         intake = VAL[k, V_KIND] == 0.0
         if intake:
             pm, tm = P[I_PIM], P[I_TIM]

@@ -7,16 +7,63 @@ properties -- by minimizing the scaled differences in cylinder pressure, tempera
 
 from __future__ import annotations
 
+import os
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.optimize import least_squares
 
-from camless.engine.params import EngineModel
+from camless.artifacts import read_artifact
+from camless.engine.params import EngineModel, model_from_config
 from camless.engine.single_zone import simulate_single_zone
 from camless.engine.solver import SolverOptions
 
-__all__ = ["CalibrationResult", "calibrate_cd_alpha", "trace_residuals"]
+__all__ = ["CalibratedEngine", "CalibrationResult", "calibrate_cd_alpha",
+           "calibrated_engine_from_config", "trace_residuals"]
+
+#: Stage name of the artifact holding the fitted (C_d, alpha).
+CALIBRATION_STAGE = "engine_calibration"
+
+
+@dataclass(frozen=True)
+class CalibratedEngine:
+    """The engine model with the fitted global parameters, ready for the two-zone studies.
+
+    Attributes
+    ----------
+    model : EngineModel
+        :func:`~camless.engine.params.model_from_config` with C_d and alpha replaced by the fit.
+    options : SolverOptions
+        Integrator tolerances of ``engine.solver``.
+    Cd, alpha : float
+        The fitted discharge coefficient of (2.10)-(2.11) and Woschni factor of (2.9).
+    calibration_sha256 : str
+        ``params_sha256`` of the calibration artifact (provenance for the artifacts built on it).
+    """
+
+    model: EngineModel
+    options: SolverOptions
+    Cd: float
+    alpha: float
+    calibration_sha256: str
+
+
+def calibrated_engine_from_config(eng: Mapping[str, Any], calibration_path: str | os.PathLike,
+                                  root: str | os.PathLike = ".") -> CalibratedEngine:
+    """Build the calibrated engine from the ``engine:`` config section and the calibration
+    artifact (``results/engine/calibration.h5``, datasets ``Cd`` and ``alpha``).
+
+    Raises :class:`camless.artifacts.ArtifactError` naming the file when it is not a
+    calibration artifact or lacks the fitted values, and
+    :class:`camless.configcheck.ConfigError` naming the key for a bad config section.
+    """
+    cal = read_artifact(calibration_path, stage=CALIBRATION_STAGE, require=["Cd", "alpha"])
+    cd, alpha = float(cal["Cd"]), float(cal["alpha"])
+    return CalibratedEngine(model_from_config(eng, root).with_(Cd=cd, alpha=alpha),
+                            SolverOptions.from_config(eng["solver"]), cd, alpha,
+                            str(cal.attrs["params_sha256"]))
 
 
 @dataclass(frozen=True)

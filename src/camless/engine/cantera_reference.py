@@ -298,6 +298,7 @@ def simulate_cantera(model: EngineModel, properties: str = "variable",
     piston.heat_flux = heat_flux
     cd = model.flow.Cd
     r_lin = model.flow.linear_pressure_ratio
+    port_limited = model.flow.port_limited
     T_nodes, unchoked, choked = nozzle.T_nodes_K, nozzle.unchoked_coeffs, nozzle.choked_coeffs
     gas_direct = make_gas()  # scratch phase for states outside the table
 
@@ -309,7 +310,8 @@ def simulate_cantera(model: EngineModel, properties: str = "variable",
 
     def valve_rate(valve, t: float) -> float:
         """Real-gas nozzle flow of one valve, positive into the cylinder [kg/s]."""
-        area = float(valve.flow_area(theta_of(t)))
+        th = theta_of(t)
+        area = float(valve.flow_area(th) if port_limited else valve.curtain_area(th))
         if area <= 0.0:
             return 0.0
         pm, tm = manifolds[valve.kind]

@@ -30,6 +30,7 @@ from camless.engine._kernels import (
     I_OMEGA,
     I_PEM,
     I_PIM,
+    I_PORTCAP,
     I_PUNIT,
     I_R,
     I_RC,
@@ -100,10 +101,15 @@ class FlowParams:
         Discharge coefficient, the same for all valves (thesis: 0.85 after calibration).
     linear_pressure_ratio : float
         Pressure ratio above which Phi is continued linearly to 0 at r_p = 1.
+    port_limited : bool
+        Flow area min(curtain pi D L, port pi D^2/4) (:func:`camless.engine.valves.flow_area`,
+        the default); ``False`` keeps the curtain of (2.10) at every lift -- the counterfactual
+        the lift-profile sensitivity reports beside each verdict.
     """
 
     Cd: float = 0.85
     linear_pressure_ratio: float = 0.9999
+    port_limited: bool = True
 
 
 @dataclass(frozen=True)
@@ -208,7 +214,8 @@ class EngineModel:
         pts = []
         for v in self.valves:
             pts += [v.open_cad, v.open_cad + v.ramp_cad, v.close_cad - v.ramp_cad, v.close_cad]
-            pts += list(v.port_limited_cad())
+            if self.flow.port_limited:
+                pts += list(v.port_limited_cad())
         pts = np.unique(np.asarray(pts, dtype=float))
         return pts[(pts > self.initial.theta_cad) & (pts < self.theta_end_cad)]
 
@@ -238,6 +245,7 @@ class EngineModel:
         P[I_M2FLOOR] = self.unmixed_mass_floor_rel * self.initial_mass_kg
         P[I_RLIN] = self.flow.linear_pressure_ratio
         P[I_EVMIX] = 1.0 if self.ev_inflow_to_mixed else 0.0
+        P[I_PORTCAP] = 1.0 if self.flow.port_limited else 0.0
         VAL = np.zeros((len(self.valves), NVAL))
         for k, v in enumerate(self.valves):
             VAL[k, V_OPEN], VAL[k, V_CLOSE] = v.open_cad, v.close_cad

@@ -11,11 +11,13 @@ import numpy as np
 
 from camless.engine.checks import VALVE_NAMES
 from camless.engine.params import EngineModel
-from camless.engine.solver import SolverOptions, output_grid
+from camless.engine.solver import EngineSolverError, SolverOptions, output_grid
 from camless.engine.twozone import TwoZoneResult, simulate_two_zone
 
 __all__ = [
     "CaseSummary",
+    "SENSITIVITY_FIELDS",
+    "SensitivityGrid",
     "StudyCase",
     "apply_case",
     "common_grid",
@@ -151,27 +153,72 @@ def eta_sweep(model: EngineModel, etas: Iterable[float], options: SolverOptions 
                               case=f"eta_sweep/eta={e:g}", flows=False) for e in etas]
 
 
-def sensitivity_grid(model: EngineModel, studies: Mapping[str, Sequence[StudyCase]], eta: float,
-                     max_lifts_m: Sequence[float], ramps_cad: Sequence[float],
-                     options: SolverOptions | None = None
-                     ) -> list[tuple[float, float, dict[str, CaseSummary]]]:
-    """Summaries of every study case for every (max lift, ramp) of the lift profile.
+@dataclass(frozen=True)
+class SensitivityGrid:
+    """Scalar outcomes of every study case for every lift profile (max lift, ramp).
 
-    Returns a list of ``(max_lift_m, ramp_cad, {case label: summary})``; combinations whose ramps
-    do not fit into some valve's opening are skipped.
+    Attributes
+    ----------
+    max_lift_m : ndarray (n_lifts,)
+    ramp_cad : ndarray (n_ramps,)
+    labels : list of str
+        Case labels ``"<study>/<case>"`` (n_cases).
+    feasible : ndarray of bool (n_lifts, n_ramps)
+        The ramps fit into every valve opening of every case.
+    status : list of list of str (n_lifts x n_ramps)
+        ``"ok"``, ``"infeasible: <reason>"`` or the solver errors of the failed cases.
+    values : dict of str to ndarray (n_lifts, n_ramps, n_cases)
+        :class:`CaseSummary` fields (:data:`SENSITIVITY_FIELDS`); nan where infeasible or failed.
     """
-    rows = []
-    for lift in max_lifts_m:
-        for ramp in ramps_cad:
+
+    max_lift_m: np.ndarray
+    ramp_cad: np.ndarray
+    labels: list[str]
+    feasible: np.ndarray
+    status: list[list[str]]
+    values: dict[str, np.ndarray]
+
+
+#: The summary fields the valve-timing conclusions of sec. 2.4 are read from.
+SENSITIVITY_FIELDS = ("mixing_degree", "m2_ivo_kg", "T2_ivo_K", "m2_ivc_kg")
+
+
+def sensitivity_grid(model: EngineModel, cases: Sequence[StudyCase], eta: float,
+                     max_lifts_m: Sequence[float], ramps_cad: Sequence[float],
+                     options: SolverOptions | None = None) -> SensitivityGrid:
+    """Summaries of every study case for every (max lift, ramp) applied to all valves.
+
+    Profiles whose ramps do not fit into some valve's opening are marked infeasible; a case
+    whose integration fails leaves nan and its error (case and crank angle) in ``status``.
+    """
+    lifts = np.asarray(max_lifts_m, dtype=float)
+    ramps = np.asarray(ramps_cad, dtype=float)
+    labels = [c.label for c in cases]
+    values = {k: np.full((lifts.size, ramps.size, len(cases)), np.nan)
+              for k in SENSITIVITY_FIELDS}
+    feasible = np.zeros((lifts.size, ramps.size), dtype=bool)
+    status: list[list[str]] = []
+    for i, lift in enumerate(lifts):
+        row = []
+        for j, ramp in enumerate(ramps):
             try:
                 base = with_lift_profile(model, float(lift), float(ramp))
-                cases = {c.label: apply_case(base, c) for cs in studies.values() for c in cs}
-            except ValueError:
+                models = [apply_case(base, c) for c in cases]
+            except ValueError as exc:
+                row.append(f"infeasible: {exc}")
                 continue
-            out = {}
-            for label, m in cases.items():
-                out[label] = summarize(simulate_two_zone(
-                    m, eta, options=options, case=f"sensitivity/lift={lift:g}/ramp={ramp:g}/"
-                    f"{label}", flows=False))
-            rows.append((float(lift), float(ramp), out))
-    return rows
+            feasible[i, j] = True
+            problems = []
+            for k, (c, m) in enumerate(zip(cases, models, strict=True)):
+                tag = f"sensitivity/lift={lift * 1e3:g}mm/ramp={ramp:g}CAD/{c.label}"
+                try:
+                    summ = summarize(simulate_two_zone(m, eta, options=options, case=tag,
+                                                       flows=False))
+                except EngineSolverError as exc:
+                    problems.append(str(exc))
+                    continue
+                for f in SENSITIVITY_FIELDS:
+                    values[f][i, j, k] = getattr(summ, f)
+            row.append("ok" if not problems else "; ".join(problems))
+        status.append(row)
+    return SensitivityGrid(lifts, ramps, labels, feasible, status, values)

@@ -27,6 +27,7 @@ __all__ = [
     "EXHAUST",
     "ValveProfile",
     "critical_pressure_ratio",
+    "curtain_area_m2",
     "flow_area",
     "flow_function",
     "orifice_flow",
@@ -145,6 +146,12 @@ def valve_lift(theta_cad, t_open, t_close, lmax, ramp):
     for i in range(flat.size):
         out[i] = _lift_scalar(flat[i], t_open, t_close, lmax, ramp)
     return out.reshape(theta_cad.shape)
+
+
+@njit(cache=True)
+def curtain_area_m2(diameter_m, lift_m):
+    """Curtain area A_c = pi D L of (2.10) at every lift [m^2] (no port limit)."""
+    return math.pi * diameter_m * lift_m
 
 
 @njit(cache=True)

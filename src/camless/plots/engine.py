@@ -82,58 +82,93 @@ def plot_eta_sweep(theta_cad: np.ndarray, etas: np.ndarray, mixing_degree: np.nd
     return fig
 
 
+#: Line style of each valve-timing case, as in the thesis's captions: Figs. 2.12/2.13 nominal
+#: solid green, 10 CAD advance dashed blue, 10 CAD retard dash-dot red; Fig. 2.14 synchronous
+#: solid blue, asynchronous dash-dot red.
+CASE_STYLES = {
+    "nominal": ("tab:green", "-"),
+    "advance": ("tab:blue", "--"),
+    "retard": ("tab:red", "-."),
+    "synchronous": ("tab:blue", "-"),
+    "asynchronous": ("tab:red", "-."),
+}
+
+
+def case_style(name: str, index: int) -> tuple[str, str]:
+    """(colour, line style) of a case: the thesis's for its named cases, else a fallback."""
+    return CASE_STYLES.get(name, _STYLES[index % len(_STYLES)])
+
+
 def plot_valve_study(theta_cad: np.ndarray, case_names: Sequence[str], valve_names: Sequence[str],
                      lift_mm: np.ndarray, m1_kg: np.ndarray, m2_kg: np.ndarray,
                      T1_K: np.ndarray, T2_K: np.ndarray, mixing_degree: np.ndarray,
-                     title: str, xlim_cad: tuple[float, float]) -> Figure:
+                     title: str, xlim_cad: tuple[float, float],
+                     lift_panels: str = "by_kind") -> Figure:
     """Figs. 2.12-2.14: (a) valve profiles of each case, (b) zonal masses and temperatures.
 
     Parameters
     ----------
     theta_cad : array (n,)
-    case_names : names of the c cases
-    valve_names : names of the v valves
+    case_names : names of the c cases (styled by :data:`CASE_STYLES`)
+    valve_names : names of the v valves (``intake_*`` / ``exhaust_*``)
     lift_mm : array (c, v, n)
     m1_kg, m2_kg, T1_K, T2_K : arrays (c, n)
     mixing_degree : array (c,)
     title : figure title
     xlim_cad : crank-angle range of panel (b)
+    lift_panels : ``"by_kind"``
+        Panel (a) as intake (left) and exhaust (right) lifts of every case (Figs. 2.12, 2.13);
+        ``"by_case"``: one panel per case (two cases) with all its valves (Fig. 2.14(a):
+        synchronous left, asynchronous right; the two valves of a kind are told apart by width).
     """
-    fig, axes = new_figure(3, 2, height_in=7.0, width_in=8.0)
-    ax_lift = axes[0, 0]
-    ax_lift2 = axes[0, 1]
+    if lift_panels not in ("by_kind", "by_case"):
+        raise ValueError(f"lift_panels must be 'by_kind' or 'by_case', got {lift_panels!r}")
+    if lift_panels == "by_case" and len(case_names) != 2:
+        raise ValueError(f"lift_panels='by_case' draws two cases, got {len(case_names)}")
+    fig, axes = new_figure(3, 2, height_in=7.6, width_in=8.4)
+    lift_axes = list(axes[0])
+    zone_axes = axes[1:]
+    styles = [case_style(c, i) for i, c in enumerate(case_names)]
     for c, case in enumerate(case_names):
-        color, ls = _STYLES[c % len(_STYLES)]
+        color, ls = styles[c]
         for k, v in enumerate(valve_names):
-            ax = ax_lift if v.startswith("intake") else ax_lift2
-            ax.plot(theta_cad, lift_mm[c, k], color=color, ls=ls, lw=1.2 if k % 2 == 0 else 0.8,
-                    label=f"{case}: {v}")
-        lab = f"{case} (mixing {mixing_degree[c]:.3f})"
-        axes[1, 0].plot(theta_cad, m1_kg[c] * 1e6, color=color, ls=ls, label=lab)
-        axes[1, 1].plot(theta_cad, m2_kg[c] * 1e6, color=color, ls=ls)
-        axes[2, 0].plot(theta_cad, T1_K[c], color=color, ls=ls)
-        axes[2, 1].plot(theta_cad, T2_K[c], color=color, ls=ls)
-    ax_lift.set_title("(a) intake valve lift")
-    ax_lift2.set_title("(a) exhaust valve lift")
-    for ax in (ax_lift, ax_lift2):
+            intake = v.startswith("intake")
+            if lift_panels == "by_kind":
+                ax, lab = lift_axes[0 if intake else 1], f"{case}: {v}"
+            else:
+                ax, lab = lift_axes[c], v
+            ax.plot(theta_cad, lift_mm[c, k], color=color, ls=ls,
+                    lw=1.8 if k % 2 == 0 else 0.9, label=lab)
+        lab = f"{case} (mixing degree {mixing_degree[c]:.3f})"
+        for ax, arr, scale in ((zone_axes[0, 0], m1_kg, 1e6), (zone_axes[0, 1], m2_kg, 1e6),
+                               (zone_axes[1, 0], T1_K, 1.0), (zone_axes[1, 1], T2_K, 1.0)):
+            ax.plot(theta_cad, arr[c] * scale, color=color, ls=ls, lw=1.3, label=lab)
+    if lift_panels == "by_kind":
+        lift_axes[0].set_title("(a) intake valve lift")
+        lift_axes[1].set_title("(a) exhaust valve lift")
+    else:
+        for ax, case in zip(lift_axes, case_names, strict=True):
+            ax.set_title(f"(a) {case} valve timing")
+    for ax in lift_axes:
         ax.set_ylabel("lift [mm]")
-        ax.legend(fontsize=6, loc="upper right")
-    axes[1, 0].set_title("(b) mixed zone")
-    axes[1, 1].set_title("(b) unmixed zone")
-    axes[1, 0].set_ylabel("m_1 [mg]")
-    axes[1, 1].set_ylabel("m_2 [mg]")
-    axes[2, 0].set_ylabel("T_1 [K]")
-    axes[2, 1].set_ylabel("T_2 [K]")
-    axes[1, 0].legend(fontsize=7, loc="lower right")
+        ax.set_xlabel("crank angle [CAD]")
+        ax.set_xlim(theta_cad[0], xlim_cad[1])
+        ax.set_ylim(top=1.45 * ax.get_ylim()[1])  # room for the legend above the plateau
+        ax.legend(fontsize=6, loc="upper left", ncol=2)
+    names = (("(b) mixed zone mass", "m_1 [mg]"), ("(b) unmixed zone mass", "m_2 [mg]"),
+             ("(b) mixed zone temperature", "T_1 [K]"),
+             ("(b) unmixed zone temperature", "T_2 [K]"))
     window = (theta_cad >= xlim_cad[0]) & (theta_cad <= xlim_cad[1])
-    for ax, arr, scale in ((axes[1, 0], m1_kg, 1e6), (axes[1, 1], m2_kg, 1e6),
-                           (axes[2, 0], T1_K, 1.0), (axes[2, 1], T2_K, 1.0)):
+    for ax, (ttl, ylab), arr, scale in zip(zone_axes.ravel(), names,
+                                           (m1_kg, m2_kg, T1_K, T2_K), (1e6, 1e6, 1.0, 1.0),
+                                           strict=True):
+        ax.set_title(ttl)
+        ax.set_ylabel(ylab)
         _autoscale_y(ax, arr[:, window] * scale)
         ax.set_xlim(*xlim_cad)
         ax.set_xlabel("crank angle [CAD]")
-    for ax in (ax_lift, ax_lift2):
-        ax.set_xlim(theta_cad[0], xlim_cad[1])
-        ax.set_xlabel("crank angle [CAD]")
+    zone_axes[0, 0].legend(fontsize=7, loc="upper left")
+    zone_axes[0, 1].legend(fontsize=7, loc="upper right")
     fig.suptitle(title)
     return fig
 
@@ -148,21 +183,93 @@ def _autoscale_y(ax, values: np.ndarray) -> None:
 
 
 def plot_sensitivity(max_lift_mm: np.ndarray, ramp_cad: np.ndarray, claim_names: Sequence[str],
-                     holds: np.ndarray) -> Figure:
-    """Which conclusion holds for which lift profile: one panel per claim.
+                     holds: np.ndarray, values: np.ndarray | None = None,
+                     quantities: Sequence[str] | None = None,
+                     units: Sequence[str] | None = None, changed: np.ndarray | None = None,
+                     value_change: np.ndarray | None = None,
+                     expected: Sequence[str] | None = None) -> Figure:
+    """Which conclusion holds for which lift profile: one map per claim.
 
-    ``holds`` has shape (n_claims, n_lifts, n_ramps) with 1 (holds), 0 (fails), nan (infeasible).
+    Each cell is one (ramp, max lift) profile, bordered, coloured by the verdict (legend) and
+    labelled with the claim's measured value and "holds" / "fails".
+
+    Parameters
+    ----------
+    max_lift_mm, ramp_cad : arrays (n_lifts,), (n_ramps,)
+    claim_names : the n_claims conclusions
+    holds : array (n_claims, n_lifts, n_ramps)
+        1 (holds), 0 (fails), nan (infeasible or not solved).
+    values : array like ``holds``, optional
+        The measured quantity behind each verdict, printed in the cell.
+    quantities, units : per claim, optional
+        What the value is (shown under the map's title) and its unit.
+    changed : bool array like ``holds``, optional
+        Cells whose verdict the port limit of the flow area flips (against the curtain at every
+        lift): drawn with a thick border and marked "flipped".
+    value_change : array like ``holds``, optional
+        |value / curtain-only value - 1|; its maximum is stated beside the legend.
+    expected : per claim, optional
+        The verdict's condition on the value (e.g. "> 1"), shown in the title.
     """
+    import textwrap
+
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch, Rectangle
+
     n = len(claim_names)
-    fig, axes = new_figure(1, n, width_in=2.2 * n, height_in=2.6, squeeze=False)
+    ncols = 3
+    nrows = (n + 1 + ncols - 1) // ncols  # one spare cell for the legend
+    fig, axes = new_figure(nrows, ncols, width_in=8.6, height_in=3.0 * nrows, squeeze=False)
+    cmap = ListedColormap(["#f4a6a6", "#a6dba0"]).with_extremes(bad="white")
+    nl, nr = len(max_lift_mm), len(ramp_cad)
     for j, name in enumerate(claim_names):
-        ax = axes[0, j]
-        ax.imshow(holds[j], origin="lower", cmap="RdYlGn", vmin=0, vmax=1, aspect="auto")
-        ax.set_xticks(range(len(ramp_cad)), [f"{r:g}" for r in ramp_cad])
-        ax.set_yticks(range(len(max_lift_mm)), [f"{x:g}" for x in max_lift_mm])
-        ax.set_title(name.replace("_", " "), fontsize=7)
-        ax.set_xlabel("ramp [CAD]")
+        ax = axes.flat[j]
+        ax.pcolormesh(np.arange(nr + 1) - 0.5, np.arange(nl + 1) - 0.5,
+                      np.ma.masked_invalid(holds[j]), cmap=cmap, vmin=0, vmax=1,
+                      edgecolors="k", linewidth=0.6)
+        for a in range(nl):
+            for b in range(nr):
+                h = holds[j, a, b]
+                if not np.isfinite(h):
+                    text = "n/a"
+                else:
+                    verdict = "holds" if h else "fails"
+                    text = verdict if values is None else f"{values[j, a, b]:.3g}\n{verdict}"
+                if changed is not None and changed[j, a, b]:
+                    text += "\nflipped"
+                    ax.add_patch(Rectangle((b - 0.5, a - 0.5), 1, 1, fill=False, lw=2.5,
+                                           edgecolor="k"))
+                ax.text(b, a, text, ha="center", va="center", fontsize=6)
+        ax.set_xticks(range(nr), [f"{r:g}" for r in ramp_cad])
+        ax.set_yticks(range(nl), [f"{x:g}" for x in max_lift_mm])
+        ax.set_xlim(-0.5, nr - 0.5)
+        ax.set_ylim(-0.5, nl - 0.5)
+        ttl = textwrap.fill(name.replace("_", " "), 30)
+        if quantities is not None:
+            unit = f" [{units[j]}]" if units is not None and units[j] not in ("", "1") else ""
+            cond = f", holds if {expected[j]}" if expected is not None else ""
+            ttl += "\n" + textwrap.fill(f"value: {quantities[j]}{unit}{cond}", 40)
+        ax.set_title(ttl, fontsize=7)
+        ax.set_xlabel("ramp length [CAD]")
+        ax.set_ylabel("maximum lift [mm]")
         ax.grid(False)
-        if j == 0:
-            ax.set_ylabel("max lift [mm]")
+    legend_ax = axes.flat[n]
+    legend_ax.axis("off")
+    legend_ax.legend(handles=[Patch(facecolor="#a6dba0", edgecolor="k", label="holds"),
+                              Patch(facecolor="#f4a6a6", edgecolor="k", label="fails"),
+                              Patch(facecolor="white", edgecolor="k",
+                                    label="n/a: ramps do not fit,\nor a case failed")],
+                     loc="upper center", title="conclusion of sec. 2.4", fontsize=7)
+    if changed is not None:
+        note = (f"port limit of the flow area vs the\ncurtain at every lift: "
+                f"{int(np.sum(changed))} verdict(s) flipped")
+        if value_change is not None and np.isfinite(value_change).any():
+            c, a, b = np.unravel_index(np.nanargmax(value_change), value_change.shape)
+            note += (f";\nlargest value change {100 * np.nanmax(value_change):.1f} %\n"
+                     f"({textwrap.shorten(claim_names[c].replace('_', ' '), 34)},\n"
+                     f"{max_lift_mm[a]:g} mm, {ramp_cad[b]:g} CAD)")
+        legend_ax.text(0.5, 0.35, note, ha="center", va="top", fontsize=7,
+                       transform=legend_ax.transAxes)
+    for ax in list(axes.flat)[n + 1:]:
+        ax.axis("off")
     return fig
