@@ -78,7 +78,7 @@ engine:
     # "best tuned eta of 8").  The imaging strand re-estimates it.
     eta: 8.0
     # Chosen: the transfer (2.24) is scaled by m2/(m2 + floor), floor = 1e-6 x initial mass, so
-    # the unmixed zone empties smoothly (DESIGN.md); no effect while m2 >> floor.
+    # the unmixed zone empties smoothly (docs/design.md); no effect while m2 >> floor.
     unmixed_mass_floor_rel: 1.0e-6
     # Chosen: exhaust back-flow joins the unmixed (residual) zone; (2.15) as printed puts it in
     # the mixed zone, which would create a mixed zone before IVO, contrary to sec. 2.3.1.

@@ -5,10 +5,11 @@ import pytest
 
 from camless.engine.claims import (
     asynchronous_intake_claim,
-    calibration_claims,
     eta_monotone_claim,
+    eta_proportional_claim,
     exhaust_retard_claims,
     intake_retard_claim,
+    mixed_zone_onset_claim,
 )
 from camless.engine.studies import (
     apply_case,
@@ -121,5 +122,23 @@ def test_claim_functions_can_fail():
     assert not eta_monotone_claim([0, 1, 2], [0.0, 0.01, 0.005]).holds
     assert eta_monotone_claim(np.array([1.0, 2.0]), np.array([0.01, 0.02])).value == \
         pytest.approx(0.01)
-    c = calibration_claims(0.80, 2.5, 0.85, 2.0)
-    assert [x.holds for x in c] == [True, False]
+    # proportionality: exact lines hold, a 1e-3 bend or mixing at eta = 0 does not
+    etas = np.array([0.0, 2.0, 8.0, 32.0])
+    line = eta_proportional_claim(etas, 0.0069 * etas)
+    assert line.holds and line.value < 1e-14
+    bent = eta_proportional_claim(etas, 0.0069 * etas * (1 + 1e-3 * etas / 32))
+    assert not bent.holds and 1e-4 < bent.value < 1e-3
+    assert not eta_proportional_claim(etas, 0.0069 * etas + np.array([1e-3, 0, 0, 0])).holds
+    with pytest.raises(ValueError):
+        eta_proportional_claim([0.0, 8.0], [0.0, 0.05])
+
+
+def test_mixed_zone_onset_claim_reads_the_first_angle_over_the_threshold():
+    theta = np.arange(30.0, 60.0)
+    m_cyl = np.full(theta.size, 3e-4)
+    m1 = np.where(theta >= 44.0, 3e-4 * (theta - 43.0) / 100, 0.0)
+    c = mixed_zone_onset_claim(theta, m1, m_cyl, 32.0)
+    assert c.value == 44.0 and c.holds
+    assert mixed_zone_onset_claim(theta, m1, m_cyl, 32.0, fraction=0.05).value == 48.0
+    empty = mixed_zone_onset_claim(theta, 0 * m1, m_cyl, 32.0)
+    assert np.isnan(empty.value) and not empty.holds

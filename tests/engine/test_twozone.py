@@ -66,15 +66,21 @@ def test_eta_zero_leaves_zones_unmixed(model, options):
     assert np.all(np.diff(r.m2_kg) <= 0.0)
 
 
-def test_mixing_degree_monotone_and_near_linear_in_eta(model, options):
+def test_mixing_degree_exactly_proportional_to_eta(model, options):
+    """Structural: the intake flows and T_2 of (2.24) do not depend on eta, so the mixing
+    degree is eta times one constant (up to the unmixed-zone floor and the solver tolerance)."""
+    from camless.engine.claims import PROPORTIONALITY_TOLERANCE, eta_proportional_claim
+
     etas = np.array([0.0, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0])
     mix = np.array([simulate_two_zone(model, e, options=options, flows=False).mixing_degree
                     for e in etas])
     assert np.all(np.diff(mix) > 0)
-    slope = mix[1] / etas[1]
-    # roughly proportional for small eta (DESIGN.md: about 0.0067 per unit eta)
-    np.testing.assert_allclose(mix[1:5] / etas[1:5], slope, rtol=0.02)
-    assert 0.003 < slope < 0.02
+    claim = eta_proportional_claim(etas, mix)
+    assert claim.holds and claim.value < 0.1 * PROPORTIONALITY_TOLERANCE
+    assert 0.003 < mix[1] < 0.02
+    # a huge eta empties the unmixed zone: there the floor bends the line, and the claim sees it
+    big = simulate_two_zone(model, 2000.0, options=options, flows=False).mixing_degree
+    assert not eta_proportional_claim(np.append(etas, 2000.0), np.append(mix, big)).holds
 
 
 def test_eta_does_not_change_unmixed_temperature(model, options):

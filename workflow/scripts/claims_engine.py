@@ -4,6 +4,7 @@ from camless.artifacts import read_artifact, write_artifact
 from camless.claims import claims_data
 from camless.engine.claims import (
     eta_monotone_claim,
+    eta_proportional_claim,
     eta_unmixed_temperature_claim,
     mixed_zone_onset_claim,
     study_claims,
@@ -31,6 +32,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     onset = mixed_zone_onset_claim(sweep["theta_cad"], sweep["m1_kg"][i_eta], sweep["m_cyl_kg"],
                                    float(sweep["ivo_cad"]))
     claims = [onset, eta_monotone_claim(sweep["eta"], sweep["mixing_degree"]),
+              eta_proportional_claim(sweep["eta"], sweep["mixing_degree"]),
               eta_unmixed_temperature_claim(sweep["T2_K"])]
     claims += study_claims(labels, *(cols[k] for k in cols))
     # mixed_zone_onset is judged by its angle (=±); the others are yes/no statements whose

@@ -13,11 +13,12 @@ import numpy as np
 __all__ = [
     "ClaimValue",
     "asynchronous_intake_claim",
-    "calibration_claims",
     "eta_monotone_claim",
+    "eta_proportional_claim",
     "exhaust_retard_claims",
     "eta_unmixed_temperature_claim",
     "intake_retard_claim",
+    "PROPORTIONALITY_TOLERANCE",
     "mixed_zone_onset_claim",
     "study_claims",
 ]
@@ -105,6 +106,42 @@ def eta_monotone_claim(etas, mixing) -> ClaimValue:
                       "slope d(mixing degree)/d(eta)", slope, "1", "monotone", mono)
 
 
+#: Largest relative deviation of the mixing degree from proportionality in eta that still counts
+#: as "exactly proportional": the only departures the equations allow are the unmixed-zone
+#: floor m_2/(m_2 + floor) of the transfer (floor 1e-6 of the initial mass, so ~1e-5 of the
+#: transfer while m_2 is a tenth of it) and the integration tolerance (rtol 1e-8).
+PROPORTIONALITY_TOLERANCE = 1e-4
+
+
+def eta_proportional_claim(etas, mixing) -> ClaimValue:
+    """Fig. 2.6 / (2.24): the mixing degree is proportional to eta -- a structural property.
+
+    The intake flows m_v and velocities v_v of (2.24) come from the cylinder volume system
+    (2.5)-(2.12), which does not depend on the zone split, and T_2 does not depend on eta
+    (transferred mass leaves the unmixed zone at its own specific enthalpy, and (2.23) gives
+    it heat in proportion to its mass); m_2(IVO) precedes any transfer.  So dm_t/dt = eta f(t)
+    with f independent of eta and m_t(IVC)/m_2(IVO) = eta x const: an eta sweep carries one
+    number, its slope, and what distinguishes the etas for an eta calibration is the mixed
+    zone's temperature.  Value: max over eta > 0 of |mixing / (s eta) - 1|, s the
+    least-squares slope through the origin; holds when it is below
+    :data:`PROPORTIONALITY_TOLERANCE` and eta = 0 gives no mixing.
+    """
+    etas = np.asarray(etas, dtype=float)
+    mixing = np.asarray(mixing, dtype=float)
+    pos = etas > 0
+    if pos.sum() < 2:
+        raise ValueError("proportionality needs at least two positive etas")
+    slope = float(etas @ mixing / (etas @ etas))
+    dev = float(np.max(np.abs(mixing[pos] / (slope * etas[pos]) - 1.0)))
+    zero_ok = bool(np.all(mixing[~pos] == 0.0))
+    return ClaimValue("mixing_degree_proportional_to_eta",
+                      "the mixing degree m_t(IVC)/m_2(IVO) is proportional to eta "
+                      "(structural, from (2.24) and Fig. 2.6)",
+                      "max relative deviation of the mixing degree from slope x eta", dev, "1",
+                      f"< {PROPORTIONALITY_TOLERANCE:g}",
+                      bool(dev < PROPORTIONALITY_TOLERANCE and zero_ok))
+
+
 def eta_unmixed_temperature_claim(T2_traces: np.ndarray) -> ClaimValue:
     """Fig. 2.6: the mixing degree does not affect the unmixed-zone temperature.
 
@@ -116,33 +153,23 @@ def eta_unmixed_temperature_claim(T2_traces: np.ndarray) -> ClaimValue:
                       "max spread of T_2 over eta", spread, "K", "~0", bool(spread < 1.0))
 
 
-def calibration_claims(cd: float, alpha: float, cd_ref: float, alpha_ref: float,
-                       rel_tol: float = 0.1) -> list[ClaimValue]:
-    """Section 2.3.1: calibrated C_d = 0.85 and alpha = 2.00.  Our fit is against a reference run
-    with ``cd_ref`` and ``alpha_ref``; it holds when it lands within ``rel_tol`` of them."""
-    return [
-        ClaimValue("calibrated_cd", "calibrated discharge coefficient C_d (sec. 2.3.1)",
-                   "C_d fitted to the Cantera reference", float(cd), "1", f"{cd_ref:.2f}",
-                   bool(abs(cd / cd_ref - 1) <= rel_tol)),
-        ClaimValue("calibrated_alpha", "calibrated heat-transfer factor alpha (sec. 2.3.1)",
-                   "alpha fitted to the Cantera reference", float(alpha), "1",
-                   f"{alpha_ref:.2f}", bool(abs(alpha / alpha_ref - 1) <= rel_tol)),
-    ]
-
-
 def mixed_zone_onset_claim(theta_cad, m1_kg, m_cyl_kg, ivo_cad: float,
                            fraction: float = 0.01) -> ClaimValue:
     """Section 2.3.1: "the mixed zone is generated after 40 CAD because of a back flow in the
-    beginning of IVO".  Value: first angle after IVO where the mixed zone holds ``fraction`` of
-    the cylinder mass; ``holds`` only says that the zone appears at all, the verdict compares
-    the angle with the thesis's 40 CAD within the tolerance of ``thesis_claims.csv``."""
+    beginning of IVO" (Fig. 2.6); the IR image at 40 CAD shows no mixed zone yet, those from
+    50 CAD do (Fig. 2.8).
+
+    Value: first angle after IVO where the mixed zone holds ``fraction`` of the cylinder mass.
+    ``holds`` only says that the zone appears at all; the verdict compares the angle with the
+    thesis's interval in ``thesis_claims.csv``.
+    """
     theta = np.asarray(theta_cad, dtype=float)
     frac = np.asarray(m1_kg, dtype=float) / np.asarray(m_cyl_kg, dtype=float)
     idx = np.flatnonzero((theta > ivo_cad) & (frac >= fraction))
     onset = float(theta[idx[0]]) if idx.size else float("nan")
-    return ClaimValue("mixed_zone_onset", "the mixed zone appears only after about 40 CAD, "
-                      "because of back-flow right after IVO (sec. 2.3.1, Fig. 2.6)",
-                      f"first angle with m_1 >= {fraction:g} m_cyl", onset, "CAD", "40",
+    return ClaimValue("mixed_zone_onset", "the mixed zone appears only after 40 CAD, because "
+                      "of back-flow right after IVO (sec. 2.3.1, Fig. 2.6; Fig. 2.8)",
+                      f"first angle with m_1 >= {fraction:g} m_cyl", onset, "CAD", "40..50",
                       bool(np.isfinite(onset)))
 
 
