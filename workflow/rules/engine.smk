@@ -25,6 +25,7 @@ wildcard_constraints:
 
 
 rule engine_reference:
+    """Cantera reference engine, the GT-Power stand-in: variable- and constant-property air (sec. 2.3.1)."""
     message:
         "Engine: Cantera reference engine, variable- and constant-property air (sec. 2.3.1)"
     input:
@@ -45,6 +46,7 @@ rule engine_reference:
 
 
 rule engine_calibration:
+    """Least-squares fit of C_d (2.10)-(2.11) and alpha (2.9) of the single-zone model to the reference (Fig. 2.5)."""
     message:
         "Engine: least-squares fit of C_d and alpha to the reference on p, T, m (Fig. 2.5)"
     input:
@@ -67,6 +69,7 @@ rule engine_calibration:
 
 
 rule plot_engine_calibration:
+    """Draw Fig. 2.5: valve lifts and p, T, m of the reference, the fit and the initial guess."""
     message:
         "Engine: Fig. 2.5 (calibration)"
     input:
@@ -91,6 +94,7 @@ rule plot_engine_calibration:
 
 
 rule engine_eta_sweep:
+    """Two-zone model (2.13)-(2.28) for each eta of (2.24): zonal traces and mixing degrees (Fig. 2.6)."""
     message:
         "Engine: two-zone model for eta in {ENG[eta_sweep][etas]} (Fig. 2.6, eq. 2.24)"
     input:
@@ -112,6 +116,7 @@ rule engine_eta_sweep:
 
 
 rule plot_engine_eta_sweep:
+    """Draw Fig. 2.6: zonal temperatures by mixing degree."""
     message:
         "Engine: Fig. 2.6 (zonal temperatures by mixing degree)"
     input:
@@ -136,6 +141,7 @@ rule plot_engine_eta_sweep:
 
 
 rule engine_study:
+    """One valve-timing study of sec. 2.4: two-zone runs of its cases (Figs. 2.12-2.14)."""
     message:
         "Engine: valve-timing study {wildcards.study} (sec. 2.4)"
     input:
@@ -160,6 +166,7 @@ rule engine_study:
 for _study, (_fig, _title, _panels) in ENG_FIGURES.items():
 
     rule:
+        """Draw Figs. 2.12-2.14: valve profiles, zonal masses and temperatures per case."""
         name:
             f"plot_engine_{_study}"
         message:
@@ -188,6 +195,7 @@ for _study, (_fig, _title, _panels) in ENG_FIGURES.items():
 
 
 rule engine_sensitivity:
+    """Every sec. 2.4 case for one maximum lift and every ramp, port-limited and curtain-only flow area."""
     message:
         "Engine: lift-profile sensitivity, batch {wildcards.batch} (one maximum lift, all ramps)"
     input:
@@ -211,6 +219,7 @@ rule engine_sensitivity:
 
 
 rule engine_sensitivity_table:
+    """Does each sec. 2.4 conclusion hold on every lift profile, and does the port limit flip it?"""
     message:
         "Engine: sensitivity table of the sec. 2.4 conclusions over the lift profile"
     input:
@@ -236,8 +245,7 @@ rule engine_sensitivity_table:
 
 
 rule plot_engine_sensitivity:
-    """Map of which sec. 2.4 conclusion holds for which lift profile, with each cell's value
-    and the verdicts the port limit of the flow area flips."""
+    """Draw the sensitivity map: verdict and value per lift profile, flips by the port limit."""
     message:
         "Engine: lift-profile sensitivity map"
     input:
@@ -262,6 +270,7 @@ rule plot_engine_sensitivity:
 
 
 rule claims_engine:
+    """Chapter-2 claims (sec. 2.3-2.4) computed from the engine artifacts."""
     message:
         "Engine: thesis claims from the artifacts"
     input:
