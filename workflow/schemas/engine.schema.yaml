@@ -165,7 +165,7 @@ properties:
             exclusiveMinimum: 0
             maximum: 360
           diameter_mm:
-            description: valve diameter for the curtain area [mm], Table 2.1
+            description: valve diameter D of the curtain area pi D L and the port area pi D^2/4 [mm], Table 2.1
             type: number
             exclusiveMinimum: 0
             maximum: 100
