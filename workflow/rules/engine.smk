@@ -10,9 +10,11 @@ ENG_MODEL = {k: ENG[k] for k in ("table", "speed_rpm", "manifold", "gas", "wosch
                                  "initial", "theta_end_cad", "output_step_cad", "twozone",
                                  "valves", "solver")}
 ENG_STUDIES = list(ENG["studies"])
-ENG_FIGURES = {"intake_timing": ("2_12", "Fig. 2.12: intake valve timing shift"),
-               "exhaust_timing": ("2_13", "Fig. 2.13: exhaust valve timing shift"),
-               "intake_sync": ("2_14", "Fig. 2.14: synchronous vs asynchronous intake")}
+# study: (figure, title, panel (a) layout: intake | exhaust lifts, or one panel per case)
+ENG_FIGURES = {"intake_timing": ("2_12", "Fig. 2.12: intake valve timing shift", "by_kind"),
+               "exhaust_timing": ("2_13", "Fig. 2.13: exhaust valve timing shift", "by_kind"),
+               "intake_sync": ("2_14", "Fig. 2.14: synchronous vs asynchronous intake",
+                               "by_case")}
 ENG_LIFTS_MM, ENG_RAMPS_CAD = sensitivity_axes(ENG["sensitivity"])
 ENG_LIFT_BATCHES = list(range(len(ENG_LIFTS_MM)))
 
@@ -23,6 +25,7 @@ wildcard_constraints:
 
 
 rule engine_reference:
+    """Cantera reference engine, the GT-Power stand-in: variable- and constant-property air (sec. 2.3.1)."""
     message:
         "Engine: Cantera reference engine, variable- and constant-property air (sec. 2.3.1)"
     input:
@@ -43,6 +46,7 @@ rule engine_reference:
 
 
 rule engine_calibration:
+    """Least-squares fit of C_d (2.10)-(2.11) and alpha (2.9) of the single-zone model to the reference (Fig. 2.5)."""
     message:
         "Engine: least-squares fit of C_d and alpha to the reference on p, T, m (Fig. 2.5)"
     input:
@@ -65,6 +69,7 @@ rule engine_calibration:
 
 
 rule plot_engine_calibration:
+    """Draw Fig. 2.5: valve lifts and p, T, m of the reference, the fit and the initial guess."""
     message:
         "Engine: Fig. 2.5 (calibration)"
     input:
@@ -89,6 +94,7 @@ rule plot_engine_calibration:
 
 
 rule engine_eta_sweep:
+    """Two-zone model (2.13)-(2.28) for each eta of (2.24): zonal traces and mixing degrees (Fig. 2.6)."""
     message:
         "Engine: two-zone model for eta in {ENG[eta_sweep][etas]} (Fig. 2.6, eq. 2.24)"
     input:
@@ -110,6 +116,7 @@ rule engine_eta_sweep:
 
 
 rule plot_engine_eta_sweep:
+    """Draw Fig. 2.6: zonal temperatures by mixing degree."""
     message:
         "Engine: Fig. 2.6 (zonal temperatures by mixing degree)"
     input:
@@ -134,6 +141,7 @@ rule plot_engine_eta_sweep:
 
 
 rule engine_study:
+    """One valve-timing study of sec. 2.4: two-zone runs of its cases (Figs. 2.12-2.14)."""
     message:
         "Engine: valve-timing study {wildcards.study} (sec. 2.4)"
     input:
@@ -155,9 +163,10 @@ rule engine_study:
         "../scripts/engine_study.py"
 
 
-for _study, (_fig, _title) in ENG_FIGURES.items():
+for _study, (_fig, _title, _panels) in ENG_FIGURES.items():
 
     rule:
+        """Draw Figs. 2.12-2.14: valve profiles, zonal masses and temperatures per case."""
         name:
             f"plot_engine_{_study}"
         message:
@@ -173,6 +182,7 @@ for _study, (_fig, _title) in ENG_FIGURES.items():
             ),
         params:
             title=f"{_title} (thesis)",
+            lift_panels=_panels,
             code=code_hash("plot_engine_study.py"),
         log:
             log_path("engine", f"plot_{_study}"),
@@ -185,6 +195,7 @@ for _study, (_fig, _title) in ENG_FIGURES.items():
 
 
 rule engine_sensitivity:
+    """Every sec. 2.4 case for one maximum lift and every ramp, port-limited and curtain-only flow area."""
     message:
         "Engine: lift-profile sensitivity, batch {wildcards.batch} (one maximum lift, all ramps)"
     input:
@@ -208,6 +219,7 @@ rule engine_sensitivity:
 
 
 rule engine_sensitivity_table:
+    """Does each sec. 2.4 conclusion hold on every lift profile, and does the port limit flip it?"""
     message:
         "Engine: sensitivity table of the sec. 2.4 conclusions over the lift profile"
     input:
@@ -216,12 +228,6 @@ rule engine_sensitivity_table:
         h5=f"{RESULTS}/engine/sensitivity.h5",
         csv=report(
             f"{RESULTS}/engine/sensitivity.csv",
-            caption="../report/engine_sensitivity.rst",
-            category="Chapter 2: engine",
-            subcategory="Valve-timing studies",
-        ),
-        png=report(
-            f"{RESULTS}/engine/fig_sensitivity.png",
             caption="../report/engine_sensitivity.rst",
             category="Chapter 2: engine",
             subcategory="Valve-timing studies",
@@ -238,7 +244,33 @@ rule engine_sensitivity_table:
         "../scripts/engine_sensitivity_table.py"
 
 
+rule plot_engine_sensitivity:
+    """Draw the sensitivity map: verdict and value per lift profile, flips by the port limit."""
+    message:
+        "Engine: lift-profile sensitivity map"
+    input:
+        table=rules.engine_sensitivity_table.output.h5,
+    output:
+        report(
+            f"{RESULTS}/engine/fig_sensitivity.png",
+            caption="../report/engine_sensitivity.rst",
+            category="Chapter 2: engine",
+            subcategory="Valve-timing studies",
+        ),
+    params:
+        code=code_hash("plot_engine_sensitivity.py"),
+    log:
+        log_path("engine", "plot_sensitivity"),
+    benchmark:
+        bench_path("engine", "plot_sensitivity")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/plot_engine_sensitivity.py"
+
+
 rule claims_engine:
+    """Chapter-2 claims (sec. 2.3-2.4) computed from the engine artifacts."""
     message:
         "Engine: thesis claims from the artifacts"
     input:
@@ -263,6 +295,7 @@ rule claims_engine:
 ALL_TARGETS.extend(rules.plot_engine_calibration.output)
 ALL_TARGETS.extend(rules.plot_engine_eta_sweep.output)
 ALL_TARGETS.extend(f"{RESULTS}/engine/fig_{fig}_{study}.png"
-                   for study, (fig, _) in ENG_FIGURES.items())
+                   for study, (fig, _, _) in ENG_FIGURES.items())
 ALL_TARGETS.extend(rules.engine_sensitivity_table.output)
+ALL_TARGETS.extend(rules.plot_engine_sensitivity.output)
 CLAIM_STRANDS.append("engine")
