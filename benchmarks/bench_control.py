@@ -94,7 +94,7 @@ def solve_ivp_run(model, ctrl, ref, T):
         Ac, Bc, Cc, _ = ctrl.matrices(ref.omega(t))
         u = float(Cc[0] @ xc) * 1e-3
         xc = Ac @ xc + Bc[:, 0] * e
-        x = solve_ivp(lambda _t, z: np.array(_rhs(*z, u, prm)), (t, t + dt), x,
+        x = solve_ivp(lambda _t, z, u=u: np.array(_rhs(*z, u, prm)), (t, t + dt), x,
                       method="LSODA", rtol=1e-8,
                       atol=1e-8 * np.array([1e-3, 0.1, 1e6, 1e-3, 0.1])).y[:, -1]
     return x
