@@ -6,7 +6,10 @@
 
 CTL = config["control"]
 CTL_DESIGNS = ["low_order", "high_order", "repetitive", "tv_low_order", "tv_high_order"]
-CTL_PLANTS = ["simulation"]
+# The "experiment" plant is the identification strand's stand-in (identification.experiment);
+# it joins when that section exists.
+CTL_EXPERIMENT = config.get("identification", {}).get("experiment")
+CTL_PLANTS = ["simulation"] + (["experiment"] if CTL_EXPERIMENT else [])
 CTL_CASE_DESIGNS = {"stationary": ("low_order", "high_order"),
                     "nonstationary": ("tv_low_order", "tv_high_order")}
 CTL_SCIENCE = {"inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]}
@@ -58,7 +61,10 @@ rule control_run:
     params:
         science=lambda wc: {**CTL_SCIENCE, "plant": wc.ctl_plant, "case": wc.ctl_case,
                             "control": pick(CTL, "orifice", "sample_rate_Hz", "plant_substeps",
-                                            "reference", "spectra")},
+                                            "reference", "spectra"),
+                            **({"experiment": CTL_EXPERIMENT,
+                                "seed": config["identification"]["seed"]}
+                               if wc.ctl_plant == "experiment" else {})},
         code=code_hash("control_run.py"),
     log:
         log_path("control", "run_{ctl_plant}_{ctl_case}"),

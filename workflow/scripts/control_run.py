@@ -27,7 +27,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     if plant_name == "experiment":
         from camless.control.experiment_plant import experiment_plant
 
-        model, sensor, x_init = experiment_plant(model, science["experiment"])
+        model, sensor, x_init = experiment_plant(model, science["experiment"], science["seed"])
+        log.info("experiment plant: %s; sensor noise %.3g um, %d bits, LSB %.3g um",
+                 model.perturbation, sensor.noise_std_m * 1e6, sensor.bits, sensor.step_m * 1e6)
     ref = reference(ctl, case)
     after = ctl["reference"][case]["evaluate_after_s"]
     sp = ctl["spectra"]
@@ -37,7 +39,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     for label, path in (("low", snakemake.input.low), ("high", snakemake.input.high)):
         art = read_artifact(path, stage="control_designs", require=["controller/K_x"])
         ctrl = controller_from_artifact(art)
-        res = simulate(model, ctrl, ref, n_sub=ctl["plant_substeps"][ctl["orifice"]],
+        res = simulate(model, ctrl, ref, n_sub=ctl["plant_substeps"][model.orifice],
                        sensor=sensor, x_init=x_init)
         if res.status != 0:
             raise RuntimeError(f"{ctrl.name} on the {plant_name} plant left the valid region at "
@@ -90,5 +92,5 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     write_artifact(snakemake.output[0], stage=snakemake.rule, params=science,
                    code_sha256=snakemake.params.code, data=data,
                    attrs={"plant": plant_name, "case": case, "evaluate_after_s": after,
-                          "orifice": ctl["orifice"],
+                          "orifice": model.orifice,
                           "x_peq_m": model.loop.x_peq})
