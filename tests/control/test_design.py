@@ -119,3 +119,18 @@ def test_design_stage_stops_and_writes_nothing(repo, tmp_path, settings, bad):
     with pytest.raises(DesignError, match=match):
         _run_design_script(repo, tmp_path, ctl)
     assert not any(Path(p).exists() for p in tmp_path.glob("design_*.h5"))
+
+
+def test_identified_model_realization_recovers_a_known_transfer_function(dmodel):
+    """c1 G(s) from poles/zeros/gain (the identified model's form) against the analytic model."""
+    from scipy.signal import ss2zpk
+
+    from camless.control.design_model import identified_design_model
+
+    z, p, k = ss2zpk(dmodel.A, dmodel.B, dmodel.C, np.zeros((1, 1)))
+    idm = identified_design_model(z, p, k, "test")
+    f = np.array([0.1, 5.0, 25.0, 100.0, 900.0])
+    np.testing.assert_allclose(idm.frequency_response(f), dmodel.frequency_response(f),
+                               rtol=1e-8)
+    with pytest.raises(ValueError, match="left half-plane"):
+        identified_design_model([], [1.0, -2.0], 1.0, "unstable")

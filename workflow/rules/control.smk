@@ -15,8 +15,8 @@ CTL_CASE_DESIGNS = {"stationary": ("low_order", "high_order"),
 CTL_SCIENCE = {"inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]}
 
 
-def ctl_design(name):
-    return f"{RESULTS}/control/design_{name}.h5"
+CTL_DESIGN = f"{RESULTS}/control/design_{{}}.h5"
+CTL_RUN = f"{RESULTS}/control/run_{{}}_{{}}.h5"
 
 
 wildcard_constraints:
@@ -30,8 +30,10 @@ rule control_designs:
         "Control: design {CTL_DESIGNS} on the {CTL[design_model]} model (N = {CTL[high_order_N]})"
     input:
         table=ACT["table"],
+        **({"identified": f"{RESULTS}/identification/identified.h5"}
+           if CTL["design_model"] == "identified" else {}),
     output:
-        [ctl_design(n) for n in CTL_DESIGNS],
+        [CTL_DESIGN.format(n) for n in CTL_DESIGNS],
     params:
         science={**CTL_SCIENCE,
                  "control": pick(CTL, "design_model", "orifice", "sample_rate_Hz", "reference",
@@ -54,8 +56,8 @@ rule control_run:
         "Control: closed loop on the {wildcards.ctl_plant} plant, {wildcards.ctl_case} reference"
     input:
         table=ACT["table"],
-        low=lambda wc: ctl_design(CTL_CASE_DESIGNS[wc.ctl_case][0]),
-        high=lambda wc: ctl_design(CTL_CASE_DESIGNS[wc.ctl_case][1]),
+        low=lambda wc: CTL_DESIGN.format(CTL_CASE_DESIGNS[wc.ctl_case][0]),
+        high=lambda wc: CTL_DESIGN.format(CTL_CASE_DESIGNS[wc.ctl_case][1]),
     output:
         f"{RESULTS}/control/run_{{ctl_plant}}_{{ctl_case}}.h5",
     params:
@@ -82,8 +84,8 @@ rule control_order_sweep:
         "Control: order sweep N = 1..{CTL[order_sweep_n_max]}"
     input:
         table=ACT["table"],
-        low=ctl_design("low_order"),
-        tv_low=ctl_design("tv_low_order"),
+        low=CTL_DESIGN.format("low_order"),
+        tv_low=CTL_DESIGN.format("tv_low_order"),
     output:
         f"{RESULTS}/control/order_sweep.h5",
     params:
@@ -108,8 +110,8 @@ rule control_error_gfrf:
         "Control: error GFRFs F1..F{CTL[error_gfrf][order]} and predicted error spectrum"
     input:
         table=ACT["table"],
-        low=ctl_design("low_order"),
-        high=ctl_design("high_order"),
+        low=CTL_DESIGN.format("low_order"),
+        high=CTL_DESIGN.format("high_order"),
         run=f"{RESULTS}/control/run_simulation_stationary.h5",
     output:
         f"{RESULTS}/control/error_gfrf.h5",
@@ -127,26 +129,25 @@ rule control_error_gfrf:
         "../scripts/control_error_gfrf.py"
 
 
-def _ctl_run(plant, case):
-    return f"{RESULTS}/control/run_{plant}_{case}.h5"
-
-
 _CTL_FIGS = {
     "4.2": ("fig_4_2_stft_illustration", {}),
-    "4.3": ("fig_4_3_rc_bode", {"low": ctl_design("low_order"), "rc": ctl_design("repetitive")}),
-    "4.4": ("fig_4_4_stationary", {"run": _ctl_run("simulation", "stationary")}),
-    "4.6": ("fig_4_6_nonstationary", {"run": _ctl_run("simulation", "nonstationary")}),
-    "4.7": ("fig_4_7_stft", {"run": _ctl_run("simulation", "nonstationary")}),
-    "designs": ("control_designs", {"designs": [ctl_design(n) for n in CTL_DESIGNS]}),
+    "4.3": ("fig_4_3_rc_bode",
+            {"low": CTL_DESIGN.format("low_order"), "rc": CTL_DESIGN.format("repetitive")}),
+    "4.4": ("fig_4_4_stationary", {"run": CTL_RUN.format("simulation", "stationary")}),
+    "4.6": ("fig_4_6_nonstationary", {"run": CTL_RUN.format("simulation", "nonstationary")}),
+    "4.7": ("fig_4_7_stft", {"run": CTL_RUN.format("simulation", "nonstationary")}),
+    "designs": ("control_designs", {"designs": [CTL_DESIGN.format(n) for n in CTL_DESIGNS]}),
     "error_gfrf": ("control_error_spectrum", {"error_gfrf": rules.control_error_gfrf.output[0]}),
     "order_sweep": ("control_order_sweep", {"sweep": rules.control_order_sweep.output[0]}),
 }
 if "experiment" in CTL_PLANTS:
     _CTL_FIGS.update({
-        "4.5": ("fig_4_5_stationary_experiment", {"run": _ctl_run("experiment", "stationary")}),
+        "4.5": ("fig_4_5_stationary_experiment",
+                {"run": CTL_RUN.format("experiment", "stationary")}),
         "4.8": ("fig_4_8_nonstationary_experiment",
-                {"run": _ctl_run("experiment", "nonstationary")}),
-        "4.9": ("fig_4_9_stft_experiment", {"run": _ctl_run("experiment", "nonstationary")}),
+                {"run": CTL_RUN.format("experiment", "nonstationary")}),
+        "4.9": ("fig_4_9_stft_experiment",
+                {"run": CTL_RUN.format("experiment", "nonstationary")}),
     })
 
 for _fig, (_name, _inputs) in _CTL_FIGS.items():
@@ -186,10 +187,10 @@ rule claims_control:
     message:
         "Control: thesis claims of chapter 4 from the artifacts"
     input:
-        runs=[_ctl_run(p, c) for p in CTL_PLANTS for c in CTL_CASE_DESIGNS],
+        runs=[CTL_RUN.format(p, c) for p in CTL_PLANTS for c in CTL_CASE_DESIGNS],
         sweep=rules.control_order_sweep.output[0],
-        rc=ctl_design("repetitive"),
-        low=ctl_design("low_order"),
+        rc=CTL_DESIGN.format("repetitive"),
+        low=CTL_DESIGN.format("low_order"),
     output:
         f"{RESULTS}/control/claims.h5",
     params:
@@ -206,7 +207,7 @@ rule claims_control:
 
 
 ALL_TARGETS.extend(rules.control_designs.output)
-ALL_TARGETS.extend(_ctl_run(p, c) for p in CTL_PLANTS for c in CTL_CASE_DESIGNS)
+ALL_TARGETS.extend(CTL_RUN.format(p, c) for p in CTL_PLANTS for c in CTL_CASE_DESIGNS)
 ALL_TARGETS.extend(rules.control_order_sweep.output)
 ALL_TARGETS.extend(rules.control_error_gfrf.output)
 ALL_TARGETS.extend(f"{RESULTS}/control/{n}.png" for n, _ in _CTL_FIGS.values())

@@ -23,10 +23,12 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     model = NonlinearActuator.from_table(snakemake.input.table, loop["k_st_A_per_m"],
                                          loop["x_peq_mm"], science["k_tanh_per_m"], ctl["orifice"])
     if ctl["design_model"] == "identified":
-        art = read_artifact(snakemake.input.identified,
-                            require=["linear/zeros", "linear/poles", "linear/c1"])
-        dmodel = identified_design_model(art["linear/zeros"], art["linear/poles"],
-                                         float(art["linear/c1"]),
+        # H1 = c1 G(s) of the Wiener model (3.50); both structures share G, and the thesis
+        # found the Wiener model the better one (sec. 3.4.3)
+        art = read_artifact(snakemake.input.identified, stage="identification_fit",
+                            require=["wiener/zeros", "wiener/poles", "wiener/c"])
+        dmodel = identified_design_model(art["wiener/zeros"], art["wiener/poles"],
+                                         float(art["wiener/c"][0]),
                                          f"identified.h5 {art.attrs['params_sha256']}")
     else:
         dmodel = analytic_design_model(linearize(model.params, model.loop))
