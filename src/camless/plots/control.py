@@ -131,10 +131,11 @@ def designs_figure(names, eigenvalues, f, F1):
     """Closed-loop eigenvalues (discrete, near z = 1) and |F1| (4.21) of every design."""
     fig, ax = new_figure(1, 2, width_in=9.0, height_in=3.8)
     for k, name in enumerate(names):
+        col = f"C{k}"
         ev = eigenvalues[k]
         if ev is not None:
-            ax[0].plot(ev.real, ev.imag, "x", ms=4, label=name)
-        ax[1].semilogy(f, np.abs(F1[k]), label=name)
+            ax[0].plot(ev.real, ev.imag, "x", ms=4, color=col, label=name)
+        ax[1].semilogy(f, np.abs(F1[k]), color=col, label=name)
     th = np.linspace(-0.2, 0.2, 200)
     ax[0].plot(np.cos(th), np.sin(th), color="k", lw=0.6)
     ax[0].set_xlim(0.9, 1.005)
@@ -147,6 +148,7 @@ def designs_figure(names, eigenvalues, f, F1):
     ax[1].set_xlabel("frequency [Hz]")
     ax[1].set_ylabel("|F1|")
     ax[1].set_title("|F1| = |1 / (1 + C G)| (4.21)")
+    ax[1].legend(fontsize=7, loc="lower right")
     return fig
 
 
