@@ -261,8 +261,10 @@ control:
     # internal-model poles decay at 20 1/s: e^-20 of the transient is left).
     stationary: {f_start_Hz: 10.0, rate_Hz_per_s: 0.0, duration_s: 5.0, evaluate_after_s: 1.0}
     # Sec. 4.4.2: omega_1 rises linearly from 5 to 20 Hz at 1 Hz/s (15 s).  Chosen: errors
-    # judged after 2 s (the slowest designed decay is 15 1/s: e^-30 left).
-    nonstationary: {f_start_Hz: 5.0, rate_Hz_per_s: 1.0, duration_s: 15.0, evaluate_after_s: 2.0}
+    # judged after 3 s: the designed decay is 15 1/s, but on the experiment plant the
+    # high-order loop's start-up transient lasts to ~3 s (0.14 mm at 2-3 s, against 0.03 mm
+    # later); judged after 2 s the experiment's reduction would read 21 % instead of ~80 %.
+    nonstationary: {f_start_Hz: 5.0, rate_Hz_per_s: 1.0, duration_s: 15.0, evaluate_after_s: 3.0}
   stabilizer:
     # Pole placement (sec. 4.3.3): the design model's poles stay, each internal-model pole
     # j k w moves to -im_decay + j k w.  Chosen: 20 1/s (IM transients settle in ~0.25 s); the
@@ -297,7 +299,8 @@ control:
   spectra:
     # DFT/STFT axes of Figs. 4.4-4.9.  STFT (4.11): Gaussian window a(t) = exp(-t^2/(2 s^2)),
     # chosen s = 0.1 s (frequency resolution ~1.6 Hz, while omega_1 moves 0.1 Hz within s).
-    # Window centres: n_stft_times evenly inside [evaluate_after_s + 4 s, duration - 4 s].
+    # Window centres: n_stft_times evenly inside [evaluate_after_s + 4 s, duration - 4 s] (s =
+    # stft_width_s; 4 s = 0.4 s).
     f_max_Hz: 100.0
     stft_width_s: 0.1
     n_stft_times: 4

@@ -15,10 +15,10 @@ volterra:
   spectra:
     n_frequencies: 25
 control:
-  # Sizes only: 2 s / 3 s runs, N up to 3, coarser grids.
+  # Sizes only: 2 s / 4 s runs, N up to 3, coarser grids.
   reference:
     stationary: {duration_s: 2.0}
-    nonstationary: {duration_s: 3.0}
+    nonstationary: {duration_s: 4.0}
   order_sweep_n_max: 3
   scheduling: {n_between: 2}
   analysis: {n_frequencies: 4000, bode_n_frequencies: 1001}
