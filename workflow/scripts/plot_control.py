@@ -59,7 +59,10 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         f = None
         for p in inp.designs:
             a = read_artifact(p, stage="control_designs", require=["analysis/F1"])
-            names.append(a.attrs["design"])
+            gm, pm = a["analysis/gain_margin_db"], a["analysis/phase_margin_deg"]
+            pk = a["analysis/peak_f1"]
+            names.append(f"{a.attrs['design']}: GM >= {np.min(np.abs(gm)):.1f} dB, "
+                         f"PM >= {np.min(pm):.0f} deg, max|F1| <= {np.max(pk):.2f}")
             evs.append(a["analysis/eigenvalues"][0] if "analysis/eigenvalues" in a.data else None)
             F1.append(a["analysis/F1"][0])
             f = a["analysis/f"]

@@ -128,8 +128,9 @@ def fig_4_7_stft(times, f, low, high, f_ref):
 
 
 def designs_figure(names, eigenvalues, f, F1):
-    """Closed-loop eigenvalues (discrete, near z = 1) and |F1| (4.21) of every design."""
-    fig, ax = new_figure(1, 2, width_in=9.0, height_in=3.8)
+    """Closed-loop eigenvalues (discrete, near z = 1) and |F1| (4.21) of every design; the names
+    may carry the margins (legend below the panels)."""
+    fig, ax = new_figure(1, 2, width_in=9.0, height_in=4.6)
     for k, name in enumerate(names):
         col = f"C{k}"
         ev = eigenvalues[k]
@@ -143,12 +144,12 @@ def designs_figure(names, eigenvalues, f, F1):
     ax[0].set_xlabel("Re z")
     ax[0].set_ylabel("Im z")
     ax[0].set_title("sampled-data closed-loop eigenvalues")
-    ax[0].legend(fontsize=7, loc="lower left")
     ax[1].set_xscale("log")
     ax[1].set_xlabel("frequency [Hz]")
     ax[1].set_ylabel("|F1|")
     ax[1].set_title("|F1| = |1 / (1 + C G)| (4.21)")
-    ax[1].legend(fontsize=7, loc="lower right")
+    fig.legend(*ax[1].get_legend_handles_labels(), loc="outside lower center", fontsize=7,
+               ncol=2)
     return fig
 
 
