@@ -113,14 +113,24 @@ class NonlinearActuator:
         return a
 
     def kernel_parameters(self) -> np.ndarray:
-        """Packed float64 vector for the compiled simulator (order fixed by ``simulate``)."""
+        """Packed float64 vector for the compiled simulator, shape (N_KERNEL_PARAMETERS,).
+
+        Laid out by the ``P_*`` index constants of :mod:`camless.actuator.simulate`; the
+        perturbation slots (friction, leakage) are zero: this is the analytic plant.
+        """
+        from camless.actuator import simulate as sim  # the layout lives beside the kernel
+
         a = self.coefficients
-        return np.array([
-            a["a21"], a["a22"], a["a23"], a["a32"], a["c_q"], a["cdw"],
-            self.eq.p_seq, self.eq.p_req, self.k_tanh, a["a51"], a["a54"], a["a55"],
-            self.loop.x_peq, 1.0 / self.params.rho,
-            0.0 if self.orifice == "tanh" else 1.0,
-        ])
+        prm = np.zeros(sim.N_KERNEL_PARAMETERS)
+        prm[sim.P_A21], prm[sim.P_A22], prm[sim.P_A23] = a["a21"], a["a22"], a["a23"]
+        prm[sim.P_A32], prm[sim.P_CQ], prm[sim.P_CDW] = a["a32"], a["c_q"], a["cdw"]
+        prm[sim.P_PSEQ], prm[sim.P_PREQ] = self.eq.p_seq, self.eq.p_req
+        prm[sim.P_KTANH] = self.k_tanh
+        prm[sim.P_A51], prm[sim.P_A54], prm[sim.P_A55] = a["a51"], a["a54"], a["a55"]
+        prm[sim.P_XPEQ] = self.loop.x_peq
+        prm[sim.P_INV_RHO] = 1.0 / self.params.rho
+        prm[sim.P_SHARP] = 0.0 if self.orifice == "tanh" else 1.0
+        return prm
 
     # ------------------------------------------------------------------ orifice
     def flow(self, x_s, p_c_bar) -> np.ndarray:

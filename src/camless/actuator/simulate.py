@@ -19,6 +19,18 @@ higher ``min_rate_hz`` for it.
 
 Reference path, :func:`sine_tone_reference`: the same period-by-period procedure with
 ``scipy.integrate.solve_ivp(method="LSODA")`` and the analytic Jacobian at tight tolerance.
+
+Records, :func:`sine_records`: the same kernel on a data-acquisition clock (RK4 sub-steps per
+sample), returning the sampled piston position after a transient, for the measurement stand-in
+of :mod:`camless.actuator.experiment`.
+
+Kernel API (stable; the closed-loop simulations of chapter 4 call it from their own kernels):
+``_rhs(x0, x1, x2, x3, x4, u, prm)`` is a numba function returning the 5-tuple ``dx/dt`` of the
+shifted state (3.34) for the reference deviation ``u`` (3.35); ``prm`` is a float64 vector of
+length :data:`N_KERNEL_PARAMETERS` indexed by the ``P_*`` constants below, obtained from
+``NonlinearActuator.kernel_parameters()`` (analytic plant) or
+``PerturbedActuator.kernel_parameters()`` (the stand-in: friction, leakage, parameter error).
+``_violation(x, prm)`` returns the valid-region code of a state (see ``VIOLATIONS``).
 """
 
 from __future__ import annotations
@@ -33,8 +45,8 @@ from scipy.integrate import solve_ivp
 from camless.actuator.linear import linearize
 from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator, state_violation
 
-__all__ = ["SweepResult", "SweepSettings", "linear_initial_state", "sine_sweep",
-           "sine_tone_reference"]
+__all__ = ["N_KERNEL_PARAMETERS", "SweepResult", "SweepSettings", "ToneRecords",
+           "linear_initial_state", "sine_records", "sine_sweep", "sine_tone_reference"]
 
 
 @dataclass(frozen=True)
@@ -123,28 +135,81 @@ class SweepResult:
 
 
 # --------------------------------------------------------------------------- compiled kernel
-# parameter vector layout: see NonlinearActuator.kernel_parameters
+# Layout of the packed parameter vector ``prm`` read by :func:`_rhs` and :func:`_violation`,
+# filled by :meth:`camless.actuator.nonlinear.NonlinearActuator.kernel_parameters` (the analytic
+# plant: every perturbation slot zero) or by
+# :meth:`camless.actuator.experiment.PerturbedActuator.kernel_parameters` (the measurement
+# stand-in).  These names are a stable API: closed-loop kernels elsewhere index ``prm`` by them.
+P_A21 = 0          #: k_p / m_p [1/s^2]
+P_A22 = 1          #: b_p / m_p [1/s]
+P_A23 = 2          #: A_c / m_p [m^2/kg]
+P_A32 = 3          #: beta A_c / V_co [Pa/m]
+P_CQ = 4           #: beta / V_co [Pa/m^3]
+P_CDW = 5          #: C_d W sqrt(2 / rho) [m^2 sqrt(m^3/kg)]
+P_PSEQ = 6         #: p_s - p_ceq [Pa]
+P_PREQ = 7         #: p_ceq - p_r [Pa]
+P_KTANH = 8        #: tanh sharpness k of (3.30) [1/m]
+P_A51 = 9          #: k_vcm k_st / m_s [1/s^2]
+P_A54 = 10         #: k_s / m_s [1/s^2]
+P_A55 = 11         #: b_s / m_s [1/s]
+P_XPEQ = 12        #: x_peq [m] (seat check x_p >= 0)
+P_INV_RHO = 13     #: 1 / rho [m^3/kg]
+P_SHARP = 14       #: 0.0: smooth orifice (3.30); 1.0: sharp orifice (3.26)
+# perturbation terms of the measurement stand-in (all 0.0 for the analytic plant)
+P_FC_P = 15        #: piston Coulomb friction F_c / m_p [m/s^2]
+P_VS_P = 16        #: piston friction smoothing velocity v_c [m/s] (tanh(v / v_c))
+P_BV_P = 17        #: extra piston viscous friction b / m_p [1/s]
+P_FC_S = 18        #: spool Coulomb friction F_c / m_s [m/s^2]
+P_VS_S = 19        #: spool friction smoothing velocity [m/s]
+P_BV_S = 20        #: extra spool viscous friction b / m_s [1/s]
+P_LEAK = 21        #: internal leakage conductance C_l across the piston [m^3/(s Pa)]
+N_KERNEL_PARAMETERS = 22
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def _rhs(x0, x1, x2, x3, x4, u, prm):
-    a21, a22, a23, a32, c_q, cdw = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
-    p_seq, p_req, k = prm[6], prm[7], prm[8]
-    a51, a54, a55 = prm[9], prm[10], prm[11]
+    """Right-hand side of (3.31)-(3.33) plus the stand-in's losses, compiled.
+
+    ``x0..x4`` is the shifted state (3.34) [m, m/s, Pa, m, m/s], ``u`` the reference deviation
+    (3.35) [m], ``prm`` the vector laid out by the ``P_*`` constants of this module.  Returns the
+    5-tuple ``dx/dt``.  With every perturbation slot zero the terms are skipped, so the analytic
+    plant is computed exactly as without them.  The losses:
+
+    - piston and spool friction ``F = F_c tanh(v / v_c) + b v`` (Coulomb smoothed by tanh over the
+      velocity scale ``v_c``, plus viscous), subtracted from the accelerations;
+    - internal leakage ``q_l = C_l (p_c - p_r)`` out of the control volume, subtracted from the
+      orifice flow in (3.32).
+    """
+    a21, a22, a23, a32, c_q, cdw = (prm[P_A21], prm[P_A22], prm[P_A23], prm[P_A32], prm[P_CQ],
+                                    prm[P_CDW])
+    p_seq, p_req, k = prm[P_PSEQ], prm[P_PREQ], prm[P_KTANH]
+    a51, a54, a55 = prm[P_A51], prm[P_A54], prm[P_A55]
     gs = math.sqrt(p_seq - x2)
     gr = math.sqrt(p_req + x2)
-    if prm[14] == 0.0:
+    if prm[P_SHARP] == 0.0:
         t = math.tanh(k * x3)
         q = cdw * x3 * (gs * 0.5 * (1.0 + t) + gr * 0.5 * (1.0 - t))
     elif x3 >= 0.0:
         q = cdw * x3 * gs
     else:
         q = cdw * x3 * gr
+    if prm[P_LEAK] != 0.0:
+        q -= prm[P_LEAK] * (p_req + x2)
+    dv_p = -a21 * x0 - a22 * x1 + a23 * x2
+    if prm[P_FC_P] != 0.0:
+        dv_p -= prm[P_FC_P] * math.tanh(x1 / prm[P_VS_P])
+    if prm[P_BV_P] != 0.0:
+        dv_p -= prm[P_BV_P] * x1
+    dv_s = -a51 * x0 - a54 * x3 - a55 * x4 + a51 * u
+    if prm[P_FC_S] != 0.0:
+        dv_s -= prm[P_FC_S] * math.tanh(x4 / prm[P_VS_S])
+    if prm[P_BV_S] != 0.0:
+        dv_s -= prm[P_BV_S] * x4
     return (x1,
-            -a21 * x0 - a22 * x1 + a23 * x2,
+            dv_p,
             c_q * q - a32 * x1,
             x4,
-            -a51 * x0 - a54 * x3 - a55 * x4 + a51 * u)
+            dv_s)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -152,11 +217,11 @@ def _violation(x, prm):
     for j in range(5):
         if not math.isfinite(x[j]):
             return 4
-    if x[2] >= prm[6]:
+    if x[2] >= prm[P_PSEQ]:
         return 1
-    if x[2] <= -prm[7]:
+    if x[2] <= -prm[P_PREQ]:
         return 2
-    if x[0] < -prm[12]:
+    if x[0] < -prm[P_XPEQ]:
         return 3
     return 0
 
@@ -256,6 +321,62 @@ def _sweep(freqs, amps, x_init, M, prm, tol, min_periods, max_time, n_harm):
     return Y, status, periods, errs, sr
 
 
+@numba.njit(cache=True, error_model="numpy")
+def _record_one(f, amp, x_init, h, substeps, n_settle, y_out, prm):
+    """RK4 on the sampling clock: ``substeps`` steps of ``h`` per sample; after ``n_settle``
+    samples the shifted piston position is stored at every sample in ``y_out``."""
+    x = x_init.copy()
+    xold = np.empty(5)
+    stage = np.empty(5)
+    w = 2.0 * math.pi * f
+    n_rec = y_out.size
+    step = 0
+    for i in range(n_settle + n_rec):
+        if i >= n_settle:
+            y_out[i - n_settle] = x[0]
+        for _ in range(substeps):
+            t0 = step * h
+            u0 = amp * math.sin(w * t0)
+            uh = amp * math.sin(w * (t0 + 0.5 * h))
+            u1 = amp * math.sin(w * (t0 + h))
+            k1 = _rhs(x[0], x[1], x[2], x[3], x[4], u0, prm)
+            k2 = _rhs(x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1], x[2] + 0.5 * h * k1[2],
+                      x[3] + 0.5 * h * k1[3], x[4] + 0.5 * h * k1[4], uh, prm)
+            k3 = _rhs(x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1], x[2] + 0.5 * h * k2[2],
+                      x[3] + 0.5 * h * k2[3], x[4] + 0.5 * h * k2[4], uh, prm)
+            k4 = _rhs(x[0] + h * k3[0], x[1] + h * k3[1], x[2] + h * k3[2],
+                      x[3] + h * k3[3], x[4] + h * k3[4], u1, prm)
+            for j in range(5):
+                xold[j] = x[j]
+                x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            step += 1
+            code = _violation(x, prm)
+            if code == 4:
+                for c, kk in ((0.5, k1), (0.5, k2), (1.0, k3)):
+                    for j in range(5):
+                        stage[j] = xold[j] + c * h * kk[j]
+                    sc = _violation(stage, prm)
+                    if sc != 0:
+                        code = sc
+                        break
+            if code != 0:
+                for j in range(n_rec):
+                    y_out[j] = np.nan
+                return code
+    return 0
+
+
+@numba.njit(cache=True, parallel=True, error_model="numpy")
+def _records(freqs, amps, x_init, h, substeps, n_settle, offsets, prm):
+    T = freqs.size
+    y = np.empty(offsets[-1])
+    status = np.zeros(T, dtype=np.int8)
+    for t in numba.prange(T):
+        status[t] = _record_one(freqs[t], amps[t], x_init[t], h, substeps, n_settle[t],
+                                y[offsets[t]:offsets[t + 1]], prm)
+    return y, status
+
+
 # --------------------------------------------------------------------------- public API
 def linear_initial_state(model: NonlinearActuator, f_hz, amplitude) -> np.ndarray:
     """State at t = 0 of the linear periodic response to ``A sin(2 pi f t)``, shape (K, F, 5).
@@ -269,6 +390,15 @@ def linear_initial_state(model: NonlinearActuator, f_hz, amplitude) -> np.ndarra
                          np.broadcast_to(lin.B, (f.size, 5, 1)))
     amp = np.atleast_1d(np.asarray(amplitude, dtype=float))
     return amp[:, None, None] * X1[None, :, :, 0].imag
+
+
+def _linear_state_per_tone(model, f: np.ndarray, amp: np.ndarray) -> np.ndarray:
+    """Like :func:`linear_initial_state` for paired (f, A) tones, shape (T, 5)."""
+    lin = linearize(model.params, model.loop)
+    s = 2j * np.pi * f
+    X1 = np.linalg.solve(s[:, None, None] * np.eye(5) - lin.A,
+                         np.broadcast_to(lin.B, (f.size, 5, 1)))
+    return amp[:, None] * X1[:, :, 0].imag
 
 
 def sine_sweep(model: NonlinearActuator, f_hz, amplitude,
@@ -386,3 +516,78 @@ def sine_tone_reference(model: NonlinearActuator, f_hz: float, amplitude: float,
         return np.full(st.n_harmonics + 1, np.nan + 0j), 5, max_periods
     Y = 2.0 / M * np.fft.fft(y)[: st.n_harmonics + 1]
     return Y, 0, p + 1
+
+
+@dataclass(frozen=True)
+class ToneRecords:
+    """Sampled piston response to single tones, as a data-acquisition system records it.
+
+    Attributes
+    ----------
+    f_hz, amplitude : ndarray, shape (T,)
+        Tone frequency [Hz] and amplitude [m] of ``u = A sin(2 pi f t)``.
+    sample_rate_hz : float
+    t0_s : ndarray, shape (T,)
+        Time of each record's first sample since the tone started [s] (after the transient).
+    y : list of ndarray
+        Shifted piston position ``x_p - x_peq`` [m] at ``t0 + i / sample_rate``; NaN if invalid.
+    status : ndarray of int8, shape (T,)
+        Code of :data:`~camless.actuator.nonlinear.VIOLATIONS` (0 = stayed in the valid region).
+    """
+
+    f_hz: np.ndarray
+    amplitude: np.ndarray
+    sample_rate_hz: float
+    t0_s: np.ndarray
+    y: list
+    status: np.ndarray
+
+    def u(self, i: int) -> np.ndarray:
+        """Sampled input of tone ``i`` at the record's sample times [m]."""
+        t = self.t0_s[i] + np.arange(self.y[i].size) / self.sample_rate_hz
+        return self.amplitude[i] * np.sin(2 * np.pi * self.f_hz[i] * t)
+
+
+def sine_records(model, f_hz, amplitude, *, sample_rate_hz: float, substeps: int,
+                 settle_s, n_samples, x_init=None) -> ToneRecords:
+    """Integrate single tones on the sampling clock and record the piston position.
+
+    Fixed-step RK4 with ``h = 1 / (sample_rate_hz * substeps)`` from ``t = 0``, parallel over
+    tones, with the same kernel :func:`_rhs` and valid-region checks as :func:`sine_sweep`.
+    Unlike the sweep there is no period-by-period steady-state test here: the record simply
+    starts after ``settle_s`` (a whole number of samples) and the steadiness of what was
+    recorded is judged from the record itself (camless.identification.harmonics).
+
+    Parameters
+    ----------
+    model : NonlinearActuator or camless.actuator.experiment.PerturbedActuator
+        Anything with ``kernel_parameters()``, ``params`` and ``loop``.
+    f_hz, amplitude : array_like, shape (T,)
+        One entry per tone [Hz], [m].
+    sample_rate_hz : float
+    substeps : int
+        RK4 steps per sample (>= 1).
+    settle_s, n_samples : array_like, shape (T,)
+        Transient time discarded [s] and samples recorded, per tone.
+    x_init : ndarray, shape (T, 5), optional
+        Initial shifted state; default the linear periodic state (:func:`linear_initial_state`).
+    """
+    f = np.atleast_1d(np.asarray(f_hz, dtype=float))
+    amp = np.broadcast_to(np.asarray(amplitude, dtype=float), f.shape).copy()
+    if np.any(f <= 0) or np.any(amp <= 0) or not np.all(np.isfinite(f)):
+        raise ValueError("frequencies and amplitudes must be positive and finite")
+    if not (sample_rate_hz > 0 and int(substeps) >= 1):
+        raise ValueError("sample_rate_hz must be positive and substeps >= 1")
+    n_settle = np.ceil(np.broadcast_to(np.asarray(settle_s, float), f.shape) * sample_rate_hz
+                       - 1e-9).astype(np.int64)
+    n = np.broadcast_to(np.asarray(n_samples, dtype=np.int64), f.shape)
+    offsets = np.concatenate([[0], np.cumsum(n)]).astype(np.int64)
+    if x_init is None:
+        x_init = _linear_state_per_tone(model, f, amp)
+    h = 1.0 / (sample_rate_hz * int(substeps))
+    y, status = _records(f, amp, np.ascontiguousarray(x_init, dtype=float), h, int(substeps),
+                         n_settle, offsets, model.kernel_parameters())
+    return ToneRecords(f_hz=f, amplitude=amp, sample_rate_hz=float(sample_rate_hz),
+                       t0_s=n_settle / sample_rate_hz,
+                       y=[y[offsets[i]:offsets[i + 1]].copy() for i in range(f.size)],
+                       status=status)
