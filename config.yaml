@@ -222,3 +222,84 @@ volterra:
     steady_tol: 1.0e-12
     # Chosen: the stage fails if any slope is further than this from its predicted power.
     max_slope_deviation: 0.05
+
+identification:
+  # Experimental Wiener / Hammerstein GFRFs, thesis section 3.4 (eqs. 3.48-3.78, Table 3.2).
+  # The plant is the `actuator:` section's; the GFRF figures use the `volterra.gfrf` grid so that
+  # Figs. 3.10-3.11 share Fig. 3.5's axes.
+  records:
+    # "synthetic": the measurement stand-in below (we have no prototype); "user": the records
+    # in user_path (HDF5 or CSV, format in docs/artifacts.md), through the same checks.
+    source: synthetic
+    # Used only with source "user"; relative to the repository root.
+    user_path: data/identification/example_records.csv
+  # Chosen: fixed seed of the sensor noise (reproducible records).
+  seed: 3411
+  experiment:
+    # Chosen: the original non-smooth orifice (3.26): the real spool valve has no tanh switch;
+    # at the 20 kHz step below its kink leaves Y1 ~7e-6 off LSODA, far below the sensor noise.
+    orifice: sharp
+    # Sec. 3.3.2 / Volterra strand: omega_k in {1, ..., 100} Hz; A = 0.50, 1.25, 1.75 mm.
+    f_min_Hz: 1.0
+    f_max_Hz: 100.0
+    n_frequencies: 100
+    amplitudes_mm: [0.50, 1.25, 1.75]
+    # Chosen: 2 RK4 steps per sample (20 kHz at the 10 kHz DAQ rate: 20 steps per period of
+    # the ~1 kHz hydraulic mode, the Volterra sweep's rate).
+    substeps: 2
+    # Chosen: the transient discarded is the longer of 0.3 s and 2 periods (the slowest mode
+    # decays at 31 1/s: e^-9 of the initial nonlinear mismatch is left, far below the noise).
+    settle_min_s: 0.3
+    settle_periods: 2.0
+    # Chosen: 4 whole periods per tone (3 or more give a period-to-period noise estimate).
+    n_record_periods: 4
+    # Chosen: the sensor is zeroed on a 0.5 s record at rest (u = 0).
+    rest_record_s: 0.5
+    # Not in the thesis (no friction data).  Chosen: piston seal Coulomb friction 1.5 N (~1 %
+    # of the ~115 N pressure force at p_ceq) plus 2 N s/m viscous (27 % of Table 3.1's b_p);
+    # spool 0.05 N (~4 % of its spring force at 0.5 mm) plus 1 N s/m (7 % of b_s).  Smoothing
+    # velocity 5 mm/s (~5 % of the spool's and 2 % of the piston's peak velocity near
+    # resonance); slopes at rest F_c/(m v_c) <= 400 1/s, far inside RK4's stability region.
+    piston_friction:
+      coulomb_N: 1.5
+      viscous_N_s_per_m: 2.0
+      velocity_scale_m_per_s: 0.005
+    spool_friction:
+      coulomb_N: 0.05
+      viscous_N_s_per_m: 1.0
+      velocity_scale_m_per_s: 0.005
+    # Chosen: internal leakage across the piston C_l = 5e-14 m^3/(s Pa) (7.5 mL/min at the
+    # equilibrium pressure drop, ~2 % of the orifice flow at 0.5 mm spool opening).
+    leakage_m3_per_s_Pa: 5.0e-14
+    # Chosen: relative errors of Table 3.1 entries in the "true" plant: bulk modulus -20 %
+    # (entrained air and hose compliance lower the effective value), discharge coefficient
+    # +10 % (sharp-edged spool orifices: 0.6-0.7), control volume +10 % (line dead volume).
+    parameter_errors:
+      beta: -0.2
+      C_d: 0.1
+      V_co: 0.1
+    sensor:
+      # Table 3.2 gives the parts, not their figures.  Chosen: 1 um RMS position noise
+      # (Microstrain NC-DVRT class resolution), a 16-bit ADC (PCI-DAS1602-16) over a 0..10 mm
+      # span (covers the piston travel around x_peq = 2 mm), 10 kHz real-time rate (xPC target).
+      noise_std_um: 1.0
+      adc_bits: 16
+      range_mm: 10.0
+      sample_rate_Hz: 10000.0
+  harmonics:
+    # Chosen: harmonics 1..8 fitted per period (0..4 reported, (3.53)-(3.62)); a record is
+    # periodic-steady if no harmonic moves between its first and last period by more than
+    # 1e-3 |Y1| plus 6 standard errors of one period's noise.
+    n_fit_harmonics: 8
+    steady_rel_tol: 1.0e-3
+    steady_sigma: 6.0
+  fit:
+    # Chosen: orders n + m = 1..6 tried; every 4th frequency held out for the order choice and
+    # for scoring; the smallest order within 5 % of the best held-out phase error is taken.
+    max_degree: 6
+    holdout_every: 4
+    parsimony: 0.05
+    # SK stopping rule: largest coefficient change <= 1e-12 of the largest coefficient, at most
+    # 100 iterations (not converged: the order is rejected).
+    sk_max_iter: 100
+    sk_tol: 1.0e-12

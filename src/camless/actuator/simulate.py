@@ -46,7 +46,7 @@ from camless.actuator.linear import linearize
 from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator, state_violation
 
 __all__ = ["N_KERNEL_PARAMETERS", "SweepResult", "SweepSettings", "ToneRecords",
-           "linear_initial_state", "sine_records", "sine_sweep", "sine_tone_reference"]
+           "linear_initial_state", "linear_state_per_tone", "sine_records", "sine_sweep", "sine_tone_reference"]
 
 
 @dataclass(frozen=True)
@@ -392,7 +392,7 @@ def linear_initial_state(model: NonlinearActuator, f_hz, amplitude) -> np.ndarra
     return amp[:, None, None] * X1[None, :, :, 0].imag
 
 
-def _linear_state_per_tone(model, f: np.ndarray, amp: np.ndarray) -> np.ndarray:
+def linear_state_per_tone(model, f: np.ndarray, amp: np.ndarray) -> np.ndarray:
     """Like :func:`linear_initial_state` for paired (f, A) tones, shape (T, 5)."""
     lin = linearize(model.params, model.loop)
     s = 2j * np.pi * f
@@ -583,7 +583,7 @@ def sine_records(model, f_hz, amplitude, *, sample_rate_hz: float, substeps: int
     n = np.broadcast_to(np.asarray(n_samples, dtype=np.int64), f.shape)
     offsets = np.concatenate([[0], np.cumsum(n)]).astype(np.int64)
     if x_init is None:
-        x_init = _linear_state_per_tone(model, f, amp)
+        x_init = linear_state_per_tone(model, f, amp)
     h = 1.0 / (sample_rate_hz * int(substeps))
     y, status = _records(f, amp, np.ascontiguousarray(x_init, dtype=float), h, int(substeps),
                          n_settle, offsets, model.kernel_parameters())
