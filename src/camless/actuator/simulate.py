@@ -46,7 +46,8 @@ from camless.actuator.linear import linearize
 from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator, state_violation
 
 __all__ = ["N_KERNEL_PARAMETERS", "SweepResult", "SweepSettings", "ToneRecords",
-           "linear_initial_state", "linear_state_per_tone", "sine_records", "sine_sweep", "sine_tone_reference"]
+           "linear_initial_state", "linear_state_per_tone", "sine_records", "sine_sweep",
+           "sine_tone_reference"]
 
 
 @dataclass(frozen=True)

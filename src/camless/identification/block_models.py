@@ -1,4 +1,4 @@
-"""Wiener and Hammerstein models: harmonic spectra, static block, GFRFs, (3.49)-(3.62), (3.76)-(3.78).
+"""Wiener and Hammerstein models: spectra, static block, GFRFs, (3.49)-(3.62), (3.76)-(3.78).
 
 Both structures share the linear block ``G`` (:class:`~camless.identification.linear_block.
 LinearBlock`) and a static polynomial ``f(x) = c_1 x + ... + c_4 x^4`` (3.49), ``N = 4``:
@@ -13,8 +13,7 @@ the real and imaginary parts of all tones, with the columns scaled to unit norm 
 sizes differ by ``|G U|^3``) and unscaled after.
 
 Units: ``u``, ``y`` in m; ``G`` with s in rad/s and monic numerator, so ``x = G u`` has no
-physical meaning and ``c_n`` [m^(1-n) (rad/s)^(n (m - n))... ] absorbs the scale; only
-``H_n`` [m^(1-n)] is physical.
+physical unit of its own and ``c_n`` absorbs its scale; the GFRFs ``H_n`` are in m^(1-n).
 """
 
 from __future__ import annotations

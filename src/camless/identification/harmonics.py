@@ -167,7 +167,8 @@ def tone_harmonics(rec: ToneRecord, settings: ExtractionSettings, where: str = "
     sig_p = float(np.median(sig))                       # per-period sigma / sqrt(n)
     change = np.abs(Ys[-1] - Ys[0]).max()
     drift = change / abs(Y[1]) if abs(Y[1]) > 0 else np.inf
-    threshold = settings.steady_rel_tol * abs(Y[1]) + settings.steady_sigma * math.sqrt(2) * 2 * sig_p
+    threshold = (settings.steady_rel_tol * abs(Y[1])
+                 + settings.steady_sigma * math.sqrt(2) * 2 * sig_p)
     if change > threshold:
         raise RecordError(f"{where}tone {rec.label!r}: not periodic-steady: a harmonic changes "
                           f"by {drift:.3g} of |Y1| between the first and the last of {P} periods "

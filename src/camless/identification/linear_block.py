@@ -143,7 +143,8 @@ def sk_allpass(omega, T, degree: int, *, max_iter: int = 100, tol: float = 1e-12
     d[-1] = 1.0
     converged = False
     it = 0
-    for it in range(1, max_iter + 1):
+    while it < max_iter:
+        it += 1
         Aw, bw = A * weight[:, None], b * weight
         x, *_ = np.linalg.lstsq(np.vstack([Aw.real, Aw.imag]), np.concatenate([bw.real, bw.imag]),
                                 rcond=None)
@@ -237,12 +238,13 @@ class OrderSelection:
 
 
 def select_orders(omega_train, phi_train, omega_val, phi_val, max_degree: int, *,
-                  parsimony: float = 0.05, max_iter: int = 100,
+                  parsimony: float = 0.05, atol: float = 1e-9, max_iter: int = 100,
                   tol: float = 1e-12) -> OrderSelection:
     """Choose ``n + m`` (and with it ``(n, m)``) by the phase error on held-out tones.
 
     Every degree ``1..max_degree`` is fitted on the training tones; the chosen one is the
-    smallest whose held-out RMS phase error is within ``(1 + parsimony)`` of the best.
+    smallest whose held-out RMS phase error is within ``(1 + parsimony)`` of the best plus
+    ``atol`` [rad] (so that fits exact to rounding are not told apart by rounding).
 
     Raises
     ------
@@ -264,7 +266,7 @@ def select_orders(omega_train, phi_train, omega_val, phi_val, max_degree: int, *
         raise PhaseSplitError("no model order 1.." + str(max_degree) + " gives a stable, "
                               "minimum-phase G: " + "; ".join(r[6] for r in rows))
     best = np.nanmin(val)
-    ok = np.flatnonzero(np.isfinite(val) & (val <= (1 + parsimony) * best))
+    ok = np.flatnonzero(np.isfinite(val) & (val <= (1 + parsimony) * best + atol))
     chosen = int(ok[0])
     return OrderSelection(
         degree=np.array([r[0] for r in rows]), n=np.array([r[1] for r in rows]),

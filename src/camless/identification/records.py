@@ -170,6 +170,8 @@ def _read_csv(path: Path) -> list[ToneRecord]:
             raise RecordError(f"{path}: line {lineno}: tone {label!r}: frequency, amplitude or "
                               f"sample rate changes within the tone")
         for key, text in (("u", row[4]), ("y", row[5])):
+            if not text.strip():            # a missing sample: the lengths will differ
+                continue
             try:
                 t[key].append(float(text))
             except ValueError:
