@@ -113,3 +113,70 @@ rule identification_spectra:
 ALL_TARGETS.extend(rules.identification_spectra.output)
 if IDC_SYNTHETIC:
     ALL_TARGETS.extend(rules.identification_experiment.output)
+
+
+_IDC_FIGS = {
+    "3.10": ("fig_3_10_wiener_gfrfs", {"identified": rules.identification_fit.output[0]}),
+    "3.11": ("fig_3_11_hammerstein_gfrfs", {"identified": rules.identification_fit.output[0]}),
+    "3.12": ("fig_3_12_spectra", {"spectra": rules.identification_spectra.output[0]}),
+    "validation": ("order_validation", {"identified": rules.identification_fit.output[0]}),
+}
+
+for _fig, (_name, _inputs) in _IDC_FIGS.items():
+
+    rule:
+        name:
+            f"plot_identification_{_fig.replace('.', '_')}"
+        message:
+            f"Identification: {_name}"
+        input:
+            **_inputs,
+        output:
+            report(
+                f"{RESULTS}/identification/{_name}.png",
+                caption=f"../report/{'fig_' + _fig.replace('.', '_') if _fig != 'validation' else 'identification_validation'}.rst",
+                category="Chapter 3: actuator",
+                subcategory="Identified models",
+            ),
+        params:
+            figure=_fig,
+            science={"spectra": VOL_GRID, "gfrf": pick(VOL["gfrf"], "grid_f_max_Hz", "n_grid",
+                                                      "h3_f3_Hz")} if _fig in ("3.10", "3.11") else {},
+            code=code_hash("plot_identification.py"),
+        log:
+            log_path("identification", f"plot_{_fig.replace('.', '_')}"),
+        benchmark:
+            bench_path("identification", f"plot_{_fig.replace('.', '_')}")
+        conda:
+            "../envs/camless.yaml"
+        script:
+            "../scripts/plot_identification.py"
+
+
+ALL_TARGETS.extend(f"{RESULTS}/identification/{n}.png" for n, _ in _IDC_FIGS.values())
+
+
+rule claims_identification:
+    """Claims of sec. 3.4.3 (Fig. 3.12 comparisons, recovery of known block models) from the artifacts"""
+    message:
+        "Identification: thesis claims of sec. 3.4.3 from the artifacts"
+    input:
+        spectra=rules.identification_spectra.output[0],
+        harmonics=rules.identification_harmonics.output[0],
+        identified=rules.identification_fit.output[0],
+    output:
+        f"{RESULTS}/identification/claims.h5",
+    params:
+        science={"fit": IDC["fit"], "seed": IDC["seed"]},
+        code=code_hash("claims_identification.py"),
+    log:
+        log_path("identification", "claims"),
+    benchmark:
+        bench_path("identification", "claims")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/claims_identification.py"
+
+
+CLAIM_STRANDS.append("identification")
