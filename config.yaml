@@ -303,3 +303,7 @@ identification:
     # 100 iterations (not converged: the order is rejected).
     sk_max_iter: 100
     sk_tol: 1.0e-12
+    # Chosen: false, the thesis's SK alone.  SK's fixed point is biased by phase noise (the
+    # benchmark: ~3 % on a 150 Hz pole at 1 % noise, removed by a Gauss-Newton polish on
+    # (3.75)); at our measured noise (~2e-4 of |Y1|) the bias is far below the model error.
+    polish: false

@@ -69,6 +69,23 @@ BAD = [
                                            "x_peq_mm < 3.98"]),
     ("actuator.h1.f_min_Hz", 200.0, ["actuator.h1.f_min_Hz", "actuator.h1.f_max_Hz"]),
     ("actuator.table", "data/actuator/nonexistent.csv", ["actuator.table", "does not exist"]),
+    # identification strand
+    ("identification.records.source", "prototype", ["identification.records.source",
+                                                    "synthetic"]),
+    ("identification.records.user_path", "data/x.txt", ["identification.records.user_path"]),
+    ("identification.experiment.sensor.adc_bits", 4,
+     ["identification.experiment.sensor.adc_bits", ">= 8"]),
+    ("identification.experiment.parameter_errors", {"bogus": 0.1},
+     ["identification.experiment.parameter_errors"]),
+    ("identification.experiment.parameter_errors", {"beta": -1.5},
+     ["identification.experiment.parameter_errors"]),
+    ("identification.experiment.piston_friction.velocity_scale_m_per_s", 0.0,
+     ["identification.experiment.piston_friction.velocity_scale_m_per_s", "> 0"]),
+    ("identification.experiment.f_min_Hz", 200.0,
+     ["identification.experiment.f_min_Hz", "below f_max_Hz"]),
+    ("identification.experiment.sensor.sample_rate_Hz", 1000.0,
+     ["identification.experiment.sensor.sample_rate_Hz", "aliases"]),
+    ("identification.fit.max_degree", 13, ["identification.fit.max_degree", "<= 12"]),
 ]
 
 
@@ -108,6 +125,21 @@ def test_bad_config_is_rejected_with_key_and_allowed(key, value, expect):
             assert part.replace("\\", "") in msg, msg
         else:
             assert part in msg, msg
+
+
+def test_user_records_must_exist():
+    cfg = copy.deepcopy(CONFIG)
+    cfg["identification"]["records"] = {"source": "user", "user_path": "data/nope.csv"}
+    with pytest.raises(ConfigError, match="identification.records.user_path.*does not exist"):
+        validate_config(cfg, SCHEMA, _checks())
+
+
+def test_identification_orders_need_training_frequencies():
+    cfg = copy.deepcopy(CONFIG)
+    cfg["identification"]["experiment"]["n_frequencies"] = 8
+    cfg["identification"]["fit"]["max_degree"] = 8
+    with pytest.raises(ConfigError, match="training frequencies"):
+        validate_config(cfg, SCHEMA, _checks())
 
 
 def test_all_problems_reported_at_once():

@@ -166,7 +166,7 @@ properties:
   fit:
     type: object
     additionalProperties: false
-    required: [max_degree, holdout_every, parsimony, sk_max_iter, sk_tol]
+    required: [max_degree, holdout_every, parsimony, sk_max_iter, sk_tol, polish]
     properties:
       max_degree:
         description: largest order n + m of the linear block tried
@@ -193,3 +193,6 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 1.0e-3
+      polish:
+        description: refine the SK result by Gauss-Newton on the output error (3.75) before the pole/zero assignment
+        type: boolean

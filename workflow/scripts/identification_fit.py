@@ -19,7 +19,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     settings = IdentificationSettings(max_degree=fit["max_degree"],
                                       holdout_every=fit["holdout_every"],
                                       parsimony=fit["parsimony"], sk_max_iter=fit["sk_max_iter"],
-                                      sk_tol=fit["sk_tol"])
+                                      sk_tol=fit["sk_tol"], polish=fit["polish"])
     res = identify(hs, settings, source=str(snakemake.input.harmonics))
     sel = res.selection
     for i in range(sel.degree.size):

@@ -115,17 +115,30 @@ class HarmonicSet:
         return HarmonicSet(*(getattr(self, f)[m] for f in self.__dataclass_fields__))
 
 
-def _period_fit(t: np.ndarray, x: np.ndarray, w: float, K: int):
-    cols = [np.ones_like(t)]
-    for m in range(1, K + 1):
-        cols += [np.cos(m * w * t), np.sin(m * w * t)]
-    X = np.stack(cols, axis=1)
-    coef, res, rank, _ = np.linalg.lstsq(X, x, rcond=None)
-    if rank < X.shape[1]:
+def _design(t: np.ndarray, w: float, K: int) -> np.ndarray:
+    """Columns ``1, cos(m w t), sin(m w t)``, m = 1..K, shape (N, 2K + 1)."""
+    X = np.empty((t.size, 2 * K + 1))
+    X[:, 0] = 1.0
+    ph = np.outer(t * w, np.arange(1, K + 1))
+    X[:, 1::2] = np.cos(ph)
+    X[:, 2::2] = np.sin(ph)
+    return X
+
+
+def _period_fit(X: np.ndarray, x: np.ndarray):
+    """Least squares of ``x`` on the columns of ``X`` (normal equations: the columns are close
+    to orthogonal over a whole period); returns ``(Y_0..Y_K, sigma)``."""
+    G = X.T @ X
+    try:
+        coef = np.linalg.solve(G, X.T @ x)
+    except np.linalg.LinAlgError:
+        raise RecordError("too few samples per period for the fitted harmonics") from None
+    if np.linalg.cond(G) > 1e8:
         raise RecordError("too few samples per period for the fitted harmonics")
     resid = x - X @ coef
-    dof = max(t.size - X.shape[1], 1)
+    dof = max(x.size - X.shape[1], 1)
     sigma = math.sqrt(float(resid @ resid) / dof)
+    K = (X.shape[1] - 1) // 2
     Y = np.empty(K + 1, dtype=complex)
     Y[0] = 2.0 * coef[0]
     Y[1:] = coef[1::2] - 1j * coef[2::2]
@@ -146,12 +159,14 @@ def tone_harmonics(rec: ToneRecord, settings: ExtractionSettings, where: str = "
     P = rec.whole_periods
     w = 2 * np.pi * rec.f_hz
     Ys, Us, sig = [], [], []
+    n_used = int(round(P * n))
+    X_all = _design(np.arange(n_used) / rec.sample_rate_hz, w, K)
     for p in range(P):
         i0, i1 = int(round(p * n)), int(round((p + 1) * n))
-        t = np.arange(i0, i1) / rec.sample_rate_hz
+        X = X_all[i0:i1]
         try:
-            Yp, s = _period_fit(t, rec.y[i0:i1], w, K)
-            Up, _ = _period_fit(t, rec.u[i0:i1], w, K)
+            Yp, s = _period_fit(X, rec.y[i0:i1])
+            Up, _ = _period_fit(X, rec.u[i0:i1])
         except RecordError as exc:
             raise RecordError(f"{where}tone {rec.label!r}: {exc} ({n:.3g} samples per "
                               "period)") from None

@@ -50,6 +50,8 @@ class IdentificationSettings:
     sk_max_iter : int
     sk_tol : float
         SK stopping rule (see camless.identification.linear_block).
+    polish : bool
+        Refine SK's result by Gauss-Newton on (3.75) before the pole/zero assignment.
     """
 
     max_degree: int = 6
@@ -57,6 +59,7 @@ class IdentificationSettings:
     parsimony: float = 0.05
     sk_max_iter: int = 100
     sk_tol: float = 1e-12
+    polish: bool = False
 
     def __post_init__(self) -> None:
         if self.max_degree < 1 or self.holdout_every < 2 or self.sk_max_iter < 1:
@@ -115,9 +118,10 @@ def identify(hs: HarmonicSet, settings: IdentificationSettings | None = None,
     w, phi = hs.omega, hs.phase
     try:
         sel = select_orders(w[~hold], phi[~hold], w[hold], phi[hold], st.max_degree,
-                            parsimony=st.parsimony, max_iter=st.sk_max_iter, tol=st.sk_tol)
+                            parsimony=st.parsimony, max_iter=st.sk_max_iter, tol=st.sk_tol,
+                            polish=st.polish)
         block, sk = fit_linear_block(w[~hold], phi[~hold], int(sel.degree[sel.chosen]),
-                                     max_iter=st.sk_max_iter, tol=st.sk_tol)
+                                     max_iter=st.sk_max_iter, tol=st.sk_tol, polish=st.polish)
     except PhaseSplitError as exc:
         raise IdentificationError(f"{where}{exc}") from None
     models = {s: BlockModel.fit(s, block, w[~hold], hs.U[~hold], hs.Y[~hold, :5])

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["LinearBlock", "OrderSelection", "PhaseSplitError", "SKResult", "fit_linear_block",
-           "select_orders", "sk_allpass", "split_allpass", "wrapped_phase_error"]
+           "polish_allpass", "select_orders", "sk_allpass", "split_allpass", "wrapped_phase_error"]
 
 
 class PhaseSplitError(ValueError):
@@ -162,6 +162,34 @@ def sk_allpass(omega, T, degree: int, *, max_iter: int = 100, tol: float = 1e-12
                     cost=float(np.sum(np.abs(That - T) ** 2)))
 
 
+def polish_allpass(res: SKResult, omega, T) -> SKResult:
+    """Gauss-Newton (Levenberg-Marquardt) on the output error (3.75) started from SK's result.
+
+    SK's fixed point minimizes a weighted equation error, not (3.75) itself, and is biased when
+    the phases are noisy; a few Newton-type steps from it reach the least-squares optimum that
+    (3.66) describes, without the initial-guess problem the thesis notes.  Same scaling and
+    leading coefficient as :func:`sk_allpass`.
+    """
+    from scipy.optimize import least_squares
+
+    w = np.asarray(omega, dtype=float)
+    T = np.asarray(T, dtype=complex)
+    deg = res.d.size - 1
+    sp = _powers(1j * w / res.omega_scale, deg)
+    sm = _powers(-1j * w / res.omega_scale, deg)
+
+    def resid(x):
+        d = np.append(x, 1.0)
+        e = (sm @ d) / (sp @ d) - T
+        return np.concatenate([e.real, e.imag])
+
+    sol = least_squares(resid, res.d[:-1], method="lm", xtol=1e-14, ftol=1e-14, gtol=1e-14)
+    d = np.append(sol.x, 1.0)
+    return SKResult(d=d, omega_scale=res.omega_scale, roots=np.roots(d[::-1]) * res.omega_scale,
+                    iterations=res.iterations, converged=res.converged and sol.success,
+                    cost=float(2 * sol.cost))
+
+
 def split_allpass(roots, *, axis_rtol: float = 1e-9) -> LinearBlock:
     """Assign the roots of ``D`` to the poles and zeros of a stable, minimum-phase ``G``.
 
@@ -192,9 +220,11 @@ def wrapped_phase_error(block: LinearBlock, omega, phi) -> np.ndarray:
     return 0.5 * np.angle(np.exp(2j * (np.angle(G) - np.asarray(phi))))
 
 
-def fit_linear_block(omega, phi, degree: int, *, max_iter: int = 100,
-                     tol: float = 1e-12) -> tuple[LinearBlock, SKResult]:
+def fit_linear_block(omega, phi, degree: int, *, max_iter: int = 100, tol: float = 1e-12,
+                     polish: bool = False) -> tuple[LinearBlock, SKResult]:
     """SK fit of ``T = exp(2 j phi)`` (3.74)-(3.75) and the pole/zero assignment.
+
+    With ``polish`` the SK result is refined by :func:`polish_allpass` before the assignment.
 
     Raises
     ------
@@ -206,6 +236,8 @@ def fit_linear_block(omega, phi, degree: int, *, max_iter: int = 100,
     if not res.converged:
         raise PhaseSplitError(f"SK iteration of degree {degree} did not converge in "
                               f"{max_iter} iterations")
+    if polish:
+        res = polish_allpass(res, omega, T)
     return split_allpass(res.roots), res
 
 
@@ -239,7 +271,7 @@ class OrderSelection:
 
 def select_orders(omega_train, phi_train, omega_val, phi_val, max_degree: int, *,
                   parsimony: float = 0.05, atol: float = 1e-9, max_iter: int = 100,
-                  tol: float = 1e-12) -> OrderSelection:
+                  tol: float = 1e-12, polish: bool = False) -> OrderSelection:
     """Choose ``n + m`` (and with it ``(n, m)``) by the phase error on held-out tones.
 
     Every degree ``1..max_degree`` is fitted on the training tones; the chosen one is the
@@ -254,7 +286,8 @@ def select_orders(omega_train, phi_train, omega_val, phi_val, max_degree: int, *
     rows = []
     for deg in range(1, max_degree + 1):
         try:
-            block, res = fit_linear_block(omega_train, phi_train, deg, max_iter=max_iter, tol=tol)
+            block, res = fit_linear_block(omega_train, phi_train, deg, max_iter=max_iter, tol=tol,
+                                          polish=polish)
         except (PhaseSplitError, ValueError, np.linalg.LinAlgError) as exc:
             rows.append((deg, -1, -1, np.nan, np.nan, 0, str(exc)))
             continue
