@@ -14,3 +14,7 @@ volterra:
     n_check_tuples: 1
   spectra:
     n_frequencies: 25
+identification:
+  # Sizes only: 25 tones per amplitude (every 4th held out: 19 fitting frequencies).
+  experiment:
+    n_frequencies: 25

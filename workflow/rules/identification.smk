@@ -115,14 +115,19 @@ if IDC_SYNTHETIC:
     ALL_TARGETS.extend(rules.identification_experiment.output)
 
 
+# figure -> (file name, caption, inputs)
 _IDC_FIGS = {
-    "3.10": ("fig_3_10_wiener_gfrfs", {"identified": rules.identification_fit.output[0]}),
-    "3.11": ("fig_3_11_hammerstein_gfrfs", {"identified": rules.identification_fit.output[0]}),
-    "3.12": ("fig_3_12_spectra", {"spectra": rules.identification_spectra.output[0]}),
-    "validation": ("order_validation", {"identified": rules.identification_fit.output[0]}),
+    "3.10": ("fig_3_10_wiener_gfrfs", "fig_3_10",
+             {"identified": rules.identification_fit.output[0]}),
+    "3.11": ("fig_3_11_hammerstein_gfrfs", "fig_3_11",
+             {"identified": rules.identification_fit.output[0]}),
+    "3.12": ("fig_3_12_spectra", "fig_3_12",
+             {"spectra": rules.identification_spectra.output[0]}),
+    "validation": ("order_validation", "identification_validation",
+                   {"identified": rules.identification_fit.output[0]}),
 }
 
-for _fig, (_name, _inputs) in _IDC_FIGS.items():
+for _fig, (_name, _caption, _inputs) in _IDC_FIGS.items():
 
     rule:
         name:
@@ -134,14 +139,15 @@ for _fig, (_name, _inputs) in _IDC_FIGS.items():
         output:
             report(
                 f"{RESULTS}/identification/{_name}.png",
-                caption=f"../report/{'fig_' + _fig.replace('.', '_') if _fig != 'validation' else 'identification_validation'}.rst",
+                caption=f"../report/{_caption}.rst",
                 category="Chapter 3: actuator",
                 subcategory="Identified models",
             ),
         params:
             figure=_fig,
-            science={"spectra": VOL_GRID, "gfrf": pick(VOL["gfrf"], "grid_f_max_Hz", "n_grid",
-                                                      "h3_f3_Hz")} if _fig in ("3.10", "3.11") else {},
+            science=({"spectra": VOL_GRID,
+                      "gfrf": pick(VOL["gfrf"], "grid_f_max_Hz", "n_grid", "h3_f3_Hz")}
+                     if _fig in ("3.10", "3.11") else {}),
             code=code_hash("plot_identification.py"),
         log:
             log_path("identification", f"plot_{_fig.replace('.', '_')}"),
@@ -153,7 +159,7 @@ for _fig, (_name, _inputs) in _IDC_FIGS.items():
             "../scripts/plot_identification.py"
 
 
-ALL_TARGETS.extend(f"{RESULTS}/identification/{n}.png" for n, _ in _IDC_FIGS.values())
+ALL_TARGETS.extend(f"{RESULTS}/identification/{n}.png" for n, _, _ in _IDC_FIGS.values())
 
 
 rule claims_identification:

@@ -58,3 +58,9 @@ set-resources:
   engine_sensitivity:
     runtime: 15
     mem_mb: 1000
+  # Identification strand: the 300-tone RK4 records (2 numba threads, ~10 MB of samples); the
+  # other identification rules fit the defaults.
+  identification_experiment:
+    runtime: 10
+    mem_mb: 1000
+    cpus_per_task: 2
