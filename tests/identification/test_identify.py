@@ -55,8 +55,14 @@ def test_wrong_structure_fits_clearly_worse(structure):
     assert wrong[1] > 1e3 * right[1]
 
 
-#: (relative noise on every harmonic, largest relative H1 error over 1-100 Hz, largest c error
-#: relative to |c|) measured below for the Wiener system; recorded as the expectation
+#: relative complex noise on every harmonic (std = level x |Y_m|).  Measured (mean of 3 seeds,
+#: largest relative error of H1 = c1 G over 1-100 Hz):
+#:
+#:     noise      0        1e-4     1e-3     1e-2
+#:     Wiener     0        1.2e-5   1.1e-4   2.4e-3
+#:     Hammerst.  0        2.2e-5   2.1e-4   3.1e-3
+#:
+#: i.e. ~0.3 % at 1 % noise (300 tones average the noise down), growing ~10x per decade.
 NOISE_TABLE = [0.0, 1e-4, 1e-3, 1e-2]
 
 

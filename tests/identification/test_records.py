@@ -7,6 +7,11 @@ import h5py
 import numpy as np
 import pytest
 
+from camless.identification.harmonic_export import (
+    HARMONIC_COLUMNS,
+    is_harmonic_export,
+    read_harmonic_export,
+)
 from camless.identification.harmonics import extract_harmonics
 from camless.identification.records import CSV_COLUMNS, RecordError, read_records
 
@@ -139,3 +144,56 @@ def test_file_level_problems(tmp_path):
     tones["dup"] = tone(5.0)
     with pytest.raises(RecordError, match="same frequency and amplitude"):
         read_records(write_h5(tmp_path / "d.h5", tones))
+
+
+# ------------------------------------------------------------------ harmonics export (CSV)
+
+
+def _export(path, hs_rows):
+    with open(path, "w", newline="") as fh:
+        fh.write("# harmonics export\n")
+        w = csv.writer(fh)
+        w.writerow(HARMONIC_COLUMNS)
+        w.writerows(hs_rows)
+    return path
+
+
+def _export_rows(tmp_path):
+    """The good sweep's extracted harmonics, written with a time origin where U != -j|U|."""
+    hs = load(write_h5(tmp_path / "s.h5", good_sweep()))
+    rot = np.exp(0.7j)
+    rows = []
+    for i in range(hs.f_hz.size):
+        U = hs.U[i] * rot
+        Y = hs.Y[i, :5] * rot ** np.arange(5)
+        rows.append([hs.label[i], hs.f_hz[i], hs.amplitude_m[i], U.real, U.imag,
+                     *[v for y in Y for v in (y.real, y.imag)], *([1e-9] * 5)])
+    return rows, hs
+
+
+def test_harmonics_export_reads_back_the_extracted_harmonics(tmp_path):
+    rows, hs = _export_rows(tmp_path)
+    path = _export(tmp_path / "h.csv", rows)
+    assert is_harmonic_export(path) and not is_harmonic_export(
+        write_csv(tmp_path / "r.csv", good_sweep()))
+    got = read_harmonic_export(path)
+    np.testing.assert_allclose(got.Y, hs.Y[:, :5], rtol=1e-12, atol=1e-18)
+    np.testing.assert_allclose(got.U, hs.U, rtol=1e-12)
+    np.testing.assert_array_equal(got.noise, 1e-9)
+
+
+@pytest.mark.parametrize(("col", "value", "expect"), [
+    ("Y2_re_m", "nan", "NaN or inf"), ("Y3_std_m", "", "missing Y3_std_m"),
+    ("Y1_std_m", "-1e-9", "negative"), ("U_re_m", "x", "not a number"),
+])
+def test_bad_harmonics_export(tmp_path, col, value, expect):
+    rows, _ = _export_rows(tmp_path)
+    rows[1][HARMONIC_COLUMNS.index(col)] = value
+    path = _export(tmp_path / "h.csv", rows)
+    with pytest.raises(RecordError) as info:
+        read_harmonic_export(path)
+    msg = str(info.value)
+    assert str(path) in msg and f"tone {rows[1][0]!r}" in msg and expect in msg, msg
+    single = _export(tmp_path / "one.csv", rows[:1])
+    with pytest.raises(RecordError, match="single-tone"):
+        read_harmonic_export(single)

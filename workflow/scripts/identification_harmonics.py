@@ -1,5 +1,7 @@
 """Records (synthetic or the user's) -> harmonics.h5: DC and harmonics 1..4 with noise estimates.
 
+A user's harmonics export (camless.identification.harmonic_export) is checked and taken as is.
+
 Every record is checked (NaN/inf, lengths, whole periods, sample rate, periodic steadiness,
 sweep size); the first problem stops the stage with one error naming file, tone and problem,
 and nothing is written.
@@ -8,6 +10,7 @@ and nothing is written.
 import numpy as np
 
 from camless.artifacts import Data, write_artifact
+from camless.identification.harmonic_export import is_harmonic_export, read_harmonic_export
 from camless.identification.harmonics import ExtractionSettings, extract_harmonics
 from camless.identification.records import read_invalid, read_records
 from camless.runlog import stage_log
@@ -15,12 +18,15 @@ from camless.runlog import stage_log
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
     path = snakemake.input.records
-    records = read_records(path)
-    hs_cfg = science["harmonics"]
-    settings = ExtractionSettings(n_harmonics=4, n_fit_harmonics=hs_cfg["n_fit_harmonics"],
-                                  steady_rel_tol=hs_cfg["steady_rel_tol"],
-                                  steady_sigma=hs_cfg["steady_sigma"])
-    hs = extract_harmonics(records, settings, source=str(path))
+    if is_harmonic_export(path):      # the user gave harmonics with their standard errors
+        hs = read_harmonic_export(path)
+        log.info("%s: harmonics export, taken as given (no time records to check)", path)
+    else:
+        hs_cfg = science["harmonics"]
+        settings = ExtractionSettings(n_harmonics=4, n_fit_harmonics=hs_cfg["n_fit_harmonics"],
+                                      steady_rel_tol=hs_cfg["steady_rel_tol"],
+                                      steady_sigma=hs_cfg["steady_sigma"])
+        hs = extract_harmonics(read_records(path), settings, source=str(path))
     invalid = read_invalid(path)
     log.info("%s: %d tones, %d distinct frequencies, %d amplitudes; %d tones listed invalid",
              path, hs.f_hz.size, np.unique(hs.f_hz).size, np.unique(hs.amplitude_m).size,

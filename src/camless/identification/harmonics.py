@@ -2,9 +2,10 @@
 
 Each record is cut into its whole periods (period ``p`` spans samples
 ``round(p n) .. round((p + 1) n) - 1``, ``n = f_s / f``; the clock need not hold an integer number
-of samples per period).  In every period the output is fitted by linear least squares with DC and
-harmonics ``1..K`` (``K = n_fit_harmonics`` >= the harmonics reported, so that the unreported
-ones do not leak into them on a non-integer window), in the convention of (3.10):
+of samples per period).  In every period the output is fitted by linear least squares (normal
+equations: over a whole period the columns are nearly orthogonal) with DC and harmonics ``1..K``
+(``K = n_fit_harmonics`` >= the harmonics reported, so that the unreported ones do not leak into
+them on a non-integer window), in the convention of (3.10):
 
     y(t) ~ Y_0 / 2 + sum_m Re(Y_m e^{j m w t}),      Y_0 = twice the mean.
 

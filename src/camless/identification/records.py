@@ -18,8 +18,9 @@ CSV (``.csv``), one row per sample, ``#`` comment lines allowed, header exactly
 columns repeat the tone's constants on every row.
 
 The synthetic experiment writes the HDF5 layout (through camless.artifacts), so user records and
-ours go through the same reader and the same checks.  Every problem raises
-:class:`RecordError` naming the file, the tone and what is wrong.
+ours go through the same reader and the same checks; a user's file carries no camless
+provenance, so it is read with h5py directly rather than camless.artifacts.read_artifact.
+Every problem raises :class:`RecordError` naming the file, the tone and what is wrong.
 """
 
 from __future__ import annotations
