@@ -20,8 +20,19 @@ include: "workflow/rules/identification.smk"
 include: "workflow/rules/claims.smk"
 
 
+onstart:
+    remove_orphaned_scripts()
+
+
+onsuccess:
+    remove_orphaned_scripts()
+
+
+onerror:
+    remove_orphaned_scripts()
+
+
 rule all:
     default_target: True
     input:
-        ALL_TARGETS,
-        "results/claims.csv",
+        default_targets(),

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from camless.configcheck import ConfigError, load_schema, validate_config
+from camless.config import ConfigError, load_schema, validate_config
 from camless.engine.checks import check_engine_config
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -42,9 +42,9 @@ BAD = [
                                                "2 ramp_cad <= close_cad - open_cad"]),
     ("engine.valves.exhaust_1.max_lift_mm", 0.0, ["engine.valves.exhaust_1.max_lift_mm", "> 0"]),
     ("engine.valves.intake_1.diameter_mm", -34.0, ["engine.valves.intake_1.diameter_mm", "> 0"]),
-    ("engine.initial.T_K", 1.0e5, ["engine.initial.T_K", "physical temperature"]),
-    ("engine.manifold.p_im_Pa", 1.0e9, ["engine.manifold.p_im_Pa", "physical pressure"]),
-    ("engine.manifold.T_wall_K", -5.0, ["engine.manifold.T_wall_K", "> 0"]),
+    ("engine.initial.T_K", 1.0e5, ["engine.initial.T_K", "<= 4000"]),
+    ("engine.manifold.p_im_Pa", 1.0e9, ["engine.manifold.p_im_Pa", "<= 50000000"]),
+    ("engine.manifold.T_wall_K", -5.0, ["engine.manifold.T_wall_K", ">= 150"]),
     ("engine.initial.theta_cad", -150.0, ["engine.valves.exhaust_1", "engine.initial.theta_cad",
                                           "inside the window"]),
     ("engine.calibration.window_cad", [100.0, 50.0], ["engine.calibration.window_cad"]),
