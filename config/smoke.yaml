@@ -14,6 +14,10 @@ volterra:
     n_check_tuples: 1
   spectra:
     n_frequencies: 25
+identification:
+  # Sizes only: 25 tones per amplitude (every 4th held out: 19 fitting frequencies).
+  experiment:
+    n_frequencies: 25
 control:
   # Sizes only: 2 s / 4 s runs, N up to 3, coarser grids.
   reference:
