@@ -317,9 +317,11 @@ control:
   # the inner-loop-stabilized actuator of the `actuator:` section (input r - x_peq, output
   # x_p - x_peq), orifice sharpness from `volterra.k_tanh_per_m`.
   # Design model: `analytic` (linearization of (3.31)-(3.36)) or `identified` (c1 G(s) of the
-  # identification strand, sec. 3.4).  Chosen: analytic, because the identified model had not
-  # landed when this strand was built.
-  design_model: analytic
+  # identification strand's Wiener model, sec. 3.4, as the thesis designs on the identified
+  # model).  Chosen: identified (3 poles; the ~1 kHz hydraulic mode is not in it, and every
+  # design is still judged stable on the plant's own linearization and on both nonlinear
+  # plants).  `analytic` is the fallback that needs no identification run.
+  design_model: identified
   # Orifice of the "simulation" plant.  Chosen: the original orifice (3.26), the physical
   # dynamics (3.23)-(3.26) the thesis simulates (sec. 3.3.2); the smooth orifice (3.30) with
   # k = 1000 1/m is much less nonlinear at these spool excursions (k x_s ~ 0.15) and is used by

@@ -16,6 +16,8 @@ CTL_SCIENCE = {"inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_
 
 
 CTL_DESIGN = f"{RESULTS}/control/design_{{}}.h5"
+CTL_IDENTIFIED = ({"identified": f"{RESULTS}/identification/identified.h5"}
+                  if CTL["design_model"] == "identified" else {})
 CTL_RUN = f"{RESULTS}/control/run_{{}}_{{}}.h5"
 
 
@@ -30,8 +32,7 @@ rule control_designs:
         "Control: design {CTL_DESIGNS} on the {CTL[design_model]} model (N = {CTL[high_order_N]})"
     input:
         table=ACT["table"],
-        **({"identified": f"{RESULTS}/identification/identified.h5"}
-           if CTL["design_model"] == "identified" else {}),
+        **CTL_IDENTIFIED,
     output:
         [CTL_DESIGN.format(n) for n in CTL_DESIGNS],
     params:
@@ -86,13 +87,14 @@ rule control_order_sweep:
         table=ACT["table"],
         low=CTL_DESIGN.format("low_order"),
         tv_low=CTL_DESIGN.format("tv_low_order"),
+        **CTL_IDENTIFIED,
     output:
         f"{RESULTS}/control/order_sweep.h5",
     params:
         science={**CTL_SCIENCE,
                  "control": pick(CTL, "orifice", "sample_rate_Hz", "plant_substeps",
                                  "reference", "stabilizer", "order_sweep_n_max", "scheduling",
-                                 "repetitive")},
+                                 "repetitive", "design_model")},
         code=code_hash("control_order_sweep.py"),
     log:
         log_path("control", "order_sweep"),

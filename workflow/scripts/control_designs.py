@@ -9,12 +9,10 @@ the stage with the reason and leaves no design artifact.
 
 import numpy as np
 
-from camless.actuator.linear import linearize
 from camless.actuator.nonlinear import NonlinearActuator
-from camless.artifacts import Data, read_artifact, write_artifact
-from camless.control.cases import DESIGNS, design, plant_linear
+from camless.artifacts import Data, write_artifact
+from camless.control.cases import DESIGNS, design, design_model, plant_linear
 from camless.control.design import DesignError, analyse, controller_data, margins
-from camless.control.design_model import analytic_design_model, identified_design_model
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -22,16 +20,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     loop, ctl = science["inner_loop"], science["control"]
     model = NonlinearActuator.from_table(snakemake.input.table, loop["k_st_A_per_m"],
                                          loop["x_peq_mm"], science["k_tanh_per_m"], ctl["orifice"])
-    if ctl["design_model"] == "identified":
-        # H1 = c1 G(s) of the Wiener model (3.50); both structures share G, and the thesis
-        # found the Wiener model the better one (sec. 3.4.3)
-        art = read_artifact(snakemake.input.identified, stage="identification_fit",
-                            require=["wiener/zeros", "wiener/poles", "wiener/c"])
-        dmodel = identified_design_model(art["wiener/zeros"], art["wiener/poles"],
-                                         float(art["wiener/c"][0]),
-                                         f"identified.h5 {art.attrs['params_sha256']}")
-    else:
-        dmodel = analytic_design_model(linearize(model.params, model.loop))
+    dmodel = design_model(ctl, model, getattr(snakemake.input, "identified", None))
     log.info("design model %s (%s), sha256 %s", dmodel.name, dmodel.source, dmodel.sha256[:12])
     dt = 1.0 / ctl["sample_rate_Hz"]
     Phi_p, Gam_p, C_p = plant_linear(model, dt)

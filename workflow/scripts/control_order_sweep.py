@@ -8,13 +8,11 @@ beside the stored low-order design.
 
 import numpy as np
 
-from camless.actuator.linear import linearize
 from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator
 from camless.artifacts import Data, read_artifact, write_artifact
-from camless.control.cases import design, metrics, reduction, reference
+from camless.control.cases import design, design_model, metrics, reduction, reference
 from camless.control.closed_loop import simulate
 from camless.control.design import controller_from_artifact
-from camless.control.design_model import analytic_design_model
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -25,11 +23,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     low = {c: read_artifact(p, stage="control_designs", require=["controller/K_x"])
            for c, p in (("stationary", snakemake.input.low), ("nonstationary",
                                                                 snakemake.input.tv_low))}
-    dm_name = low["stationary"].attrs["design_model"]
-    if dm_name != "analytic":
-        raise RuntimeError("the order sweep rebuilds designs on the analytic model only; "
-                           f"the stored designs use {dm_name!r}")
-    dmodel = analytic_design_model(linearize(model.params, model.loop))
+    dmodel = design_model(ctl, model, getattr(snakemake.input, "identified", None))
+    if dmodel.sha256 != low["stationary"].attrs["design_model_sha256"]:
+        raise RuntimeError("the order sweep's design model differs from the stored designs'")
     n_sub = ctl["plant_substeps"][ctl["orifice"]]
     orders = np.arange(1, ctl["order_sweep_n_max"] + 1)
     data = {"N": Data(orders, "1", "internal-model order N")}

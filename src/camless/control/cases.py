@@ -21,7 +21,8 @@ from camless.control.internal_model import InternalModel
 from camless.control.lmi import DecayCheck, lmi_design
 from camless.control.repetitive import RepetitiveController, repetitive_design
 
-__all__ = ["DESIGNS", "STATIONARY", "TIME_VARYING", "TrackingMetrics", "design", "metrics",
+__all__ = ["DESIGNS", "STATIONARY", "TIME_VARYING", "TrackingMetrics", "design", "design_model",
+           "metrics",
            "plant_linear", "reduction", "reference", "scheduling_grid", "stft_times"]
 
 #: stored designs: stationary (pole placement at the 10 Hz reference), RC, time varying (LMIs)
@@ -56,6 +57,30 @@ def scheduling_grid(settings: Mapping[str, Any]) -> np.ndarray:
     ref = reference(settings, "nonstationary")
     f = ref.frequency_hz(np.array([0.0, ref.duration_s]))
     return 2 * np.pi * np.linspace(f.min(), f.max(), settings["scheduling"]["n_grid"])
+
+
+def design_model(settings: Mapping[str, Any], model: NonlinearActuator,
+                 identified_path=None) -> DesignModel:
+    """The design model ``settings["design_model"]`` selects.
+
+    ``analytic``: the linearization of ``model``.  ``identified``: ``c_1 G(s)`` of the Wiener
+    model in ``identified_path`` (stage ``identification_fit``); both structures share G, and the
+    thesis found the Wiener model the better one (sec. 3.4.3).
+    """
+    if settings["design_model"] == "analytic":
+        return analytic_design_model(linearize(model.params, model.loop))
+    from camless.artifacts import read_artifact
+    from camless.control.design_model import identified_design_model
+
+    if identified_path is None:
+        raise ValueError("control.design_model is 'identified' but no identified.h5 was given")
+    art = read_artifact(identified_path, stage="identification_fit",
+                        require=["wiener/zeros", "wiener/poles", "wiener/c"])
+    return identified_design_model(np.atleast_1d(art["wiener/zeros"]),
+                                   np.atleast_1d(art["wiener/poles"]),
+                                   float(np.atleast_1d(art["wiener/c"])[0]),
+                                   f"identified.h5 (Wiener c1 G), params_sha256 "
+                                   f"{art.attrs['params_sha256']}")
 
 
 def plant_linear(model: NonlinearActuator, dt_s: float):
