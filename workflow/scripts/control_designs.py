@@ -87,6 +87,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                 data["bode/C"] = Data(ctrl.frequency_response(ctrl.omega_grid[0], fb), "mm/mm",
                                       "C(e^{j w dt}) of the low-order IMP controller")
             if chk is not None:
+                log.info("%s: LMI solves took %.2f s in all (%s)", name,
+                         float(np.sum(ctrl.parameters["lmi_solve_s"])),
+                         ctrl.parameters["lmi_status"])
                 data.update({
                     "decay/omega": Data(chk.omega, "rad/s", "grid and between-grid speeds"),
                     "decay/sampled_per_s": Data(chk.sampled_decay_per_s, "1/s",

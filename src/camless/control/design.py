@@ -264,6 +264,10 @@ def margins(f_hz, L) -> Margins:
     return Margins(float(gm), float(gm_f), float(pm), float(pm_f), float(S[i]), float(f[i]))
 
 
+#: design parameters kept out of artifacts: wall times would make them non-deterministic
+NOT_STORED = ("lmi_solve_s",)
+
+
 def controller_data(ctrl: Controller, prefix: str = "controller/") -> dict:
     """The controller's matrices as :class:`camless.artifacts.Data` (``prefix`` + name)."""
     from camless.artifacts import Data
@@ -285,6 +289,8 @@ def controller_data(ctrl: Controller, prefix: str = "controller/") -> dict:
         "design_model": Data(ctrl.design_model, "", "design model name:sha256"),
     }
     for k, v in ctrl.parameters.items():
+        if k in NOT_STORED:
+            continue
         arr = np.asarray(v)
         d[f"parameters/{k}"] = Data(v if arr.dtype.kind in "biufcUS" else str(v),
                                     "1/s" if "per_s" in k or "poles" in k else "", k)
