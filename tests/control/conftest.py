@@ -29,6 +29,7 @@ def settings(repo):
     cfg = yaml.safe_load((repo / "config.yaml").read_text())["control"]
     cfg = copy.deepcopy(cfg)
     cfg["scheduling"]["n_between"] = 2
+    cfg["design_model"] = "analytic"  # no identification run in the unit tests
     return cfg
 
 
