@@ -130,6 +130,7 @@ _IDC_FIGS = {
 for _fig, (_name, _caption, _inputs) in _IDC_FIGS.items():
 
     rule:
+        """Figs. 3.10, 3.11 (GFRFs (3.50)/(3.51) on Fig. 3.5's axes), 3.12 (spectra) or the order-validation curve"""
         name:
             f"plot_identification_{_fig.replace('.', '_')}"
         message:
