@@ -219,11 +219,12 @@ rule engine_sensitivity:
 
 
 rule engine_sensitivity_table:
-    """Does each sec. 2.4 conclusion hold on every lift profile, and does the port limit flip it?"""
+    """Verdicts of the sec. 2.4 conclusions and the onset per lift profile, port limit on and off."""
     message:
         "Engine: sensitivity table of the sec. 2.4 conclusions over the lift profile"
     input:
         batches=expand(f"{RESULTS}/engine/sensitivity/lift_{{batch}}.h5", batch=ENG_LIFT_BATCHES),
+        thesis_claims="data/engine/thesis_claims.csv",
     output:
         h5=f"{RESULTS}/engine/sensitivity.h5",
         csv=report(

@@ -9,7 +9,8 @@ from camless.engine.calibration import calibrated_engine_from_config
 from camless.engine.studies import SENSITIVITY_FIELDS, sensitivity_grid, studies_from_config
 from camless.runlog import stage_log
 
-UNITS = {"mixing_degree": "1", "m2_ivo_kg": "kg", "T2_ivo_K": "K", "m2_ivc_kg": "kg"}
+UNITS = {"mixing_degree": "1", "m2_ivo_kg": "kg", "T2_ivo_K": "K", "m2_ivc_kg": "kg",
+         "mixed_zone_onset_cad": "CAD"}
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)

@@ -1,25 +1,41 @@
-"""The lift-profile sensitivity table: does each sec. 2.4 conclusion survive every (max lift,
-ramp), and does its verdict rest on the port limit of the flow area?
--> results/engine/sensitivity.h5, sensitivity.csv (the map is drawn by plot_engine_sensitivity)."""
+"""The lift-profile sensitivity table: does each sec. 2.4 conclusion (and the mixed-zone onset
+of sec. 2.3.1) survive every (max lift, ramp), and does its verdict rest on the port limit of
+the flow area?  -> results/engine/sensitivity.h5, sensitivity.csv (the map is drawn by
+plot_engine_sensitivity)."""
 
 import csv
 
 import numpy as np
 
 from camless.artifacts import Data, read_artifact, write_artifact
-from camless.engine.claims import study_claims
+from camless.claims import load_thesis_claims, verdict
+from camless.engine.claims import ClaimValue, study_claims
 from camless.engine.studies import SENSITIVITY_FIELDS
+from camless.engine.twozone import ONSET_MASS_FRACTION
 from camless.runlog import stage_log
 
 VARIANTS = {"": "port-limited flow area", "curtain_only/": "curtain area at every lift"}
+STUDY_FIELDS = ("mixing_degree", "m2_ivo_kg", "T2_ivo_K", "m2_ivc_kg")
+ONSET_CASE = "intake_timing/nominal"
 
 
-def verdicts(art, prefix, j):
-    """(claims, ok) of ramp j of one batch for one flow-area variant."""
+def verdicts(art, prefix, j, onset_claim):
+    """(claims, ok) of ramp j of one batch for one flow-area variant: the sec. 2.4 conclusions,
+    then the mixed-zone onset of the nominal timing judged as in thesis_claims.csv."""
     arrays = [art[f"{prefix}{k}"][j] for k in SENSITIVITY_FIELDS]
     ok = bool(art["feasible"][j]) and all(np.isfinite(a).all() for a in arrays)
     labels = list(art["case"])
-    return study_claims(labels, *(a if ok else np.ones(len(labels)) for a in arrays)), ok
+    by = dict(zip(SENSITIVITY_FIELDS, arrays, strict=True))
+    claims = study_claims(labels, *(by[k] if ok else np.ones(len(labels))
+                                    for k in STUDY_FIELDS))
+    onset = float(by["mixed_zone_onset_cad"][labels.index(ONSET_CASE)]) if ok else np.nan
+    lo = onset_claim.thesis_value - onset_claim.tolerance
+    hi = onset_claim.thesis_value + onset_claim.tolerance
+    claims.append(ClaimValue(
+        "mixed_zone_onset", onset_claim.thesis_statement,
+        f"onset (m_1 >= {ONSET_MASS_FRACTION:g} m_cyl), nominal timing", onset, "CAD",
+        f"in [{lo:g}, {hi:g}]", ok and verdict(onset_claim, onset) == "reproduced"))
+    return claims, ok
 
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -30,7 +46,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     batches.sort(key=lambda a: float(a["max_lift_mm"]))
     lifts = np.array([float(a["max_lift_mm"]) for a in batches])
     ramps = batches[0]["ramp_cad"]
-    first, _ = verdicts(batches[0], "", 0)
+    onset_claim = next(c for c in load_thesis_claims(snakemake.input.thesis_claims)
+                       if c.claim == "mixed_zone_onset")
+    first, _ = verdicts(batches[0], "", 0, onset_claim)
     names = [c.claim_id for c in first]
     shape = (len(names), lifts.size, ramps.size)
     holds = {v: np.full(shape, np.nan) for v in VARIANTS}
@@ -41,7 +59,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
             feasible = bool(art["feasible"][j])
             per = {}
             for v in VARIANTS:
-                claims, ok = verdicts(art, v, j)
+                claims, ok = verdicts(art, v, j, onset_claim)
                 if feasible and not ok:
                     log.error("lift %g mm, ramp %g CAD (%s): %s", lifts[i], ramp, VARIANTS[v],
                               art["status"][j])

@@ -21,7 +21,7 @@ UNITS = {"m1_kg": "kg", "m2_kg": "kg", "T1_K": "K", "T2_K": "K", "V1_m3": "m^3",
          "V2_m3": "m^3", "mt_kg": "kg", "m_cyl_kg": "kg", "T_cyl_K": "K", "p_Pa": "Pa"}
 SCALARS = {"mixing_degree": "1", "m2_ivo_kg": "kg", "T2_ivo_K": "K", "m2_ivc_kg": "kg",
            "m1_ivc_kg": "kg", "T1_ivc_K": "K", "T2_ivc_K": "K", "ivo_cad": "CAD",
-           "ivc_cad": "CAD"}
+           "ivc_cad": "CAD", "mixed_zone_onset_cad": "CAD"}
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)

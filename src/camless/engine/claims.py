@@ -10,6 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from camless.engine.twozone import ONSET_MASS_FRACTION, mixed_zone_onset_cad
+
 __all__ = [
     "ClaimValue",
     "asynchronous_intake_claim",
@@ -154,7 +156,7 @@ def eta_unmixed_temperature_claim(T2_traces: np.ndarray) -> ClaimValue:
 
 
 def mixed_zone_onset_claim(theta_cad, m1_kg, m_cyl_kg, ivo_cad: float,
-                           fraction: float = 0.01) -> ClaimValue:
+                           fraction: float = ONSET_MASS_FRACTION) -> ClaimValue:
     """Section 2.3.1: "the mixed zone is generated after 40 CAD because of a back flow in the
     beginning of IVO" (Fig. 2.6); the IR image at 40 CAD shows no mixed zone yet, those from
     50 CAD do (Fig. 2.8).
@@ -163,10 +165,7 @@ def mixed_zone_onset_claim(theta_cad, m1_kg, m_cyl_kg, ivo_cad: float,
     ``holds`` only says that the zone appears at all; the verdict compares the angle with the
     thesis's interval in ``thesis_claims.csv``.
     """
-    theta = np.asarray(theta_cad, dtype=float)
-    frac = np.asarray(m1_kg, dtype=float) / np.asarray(m_cyl_kg, dtype=float)
-    idx = np.flatnonzero((theta > ivo_cad) & (frac >= fraction))
-    onset = float(theta[idx[0]]) if idx.size else float("nan")
+    onset = mixed_zone_onset_cad(theta_cad, m1_kg, m_cyl_kg, ivo_cad, fraction)
     return ClaimValue("mixed_zone_onset", "the mixed zone appears only after 40 CAD, because "
                       "of back-flow right after IVO (sec. 2.3.1, Fig. 2.6; Fig. 2.8)",
                       f"first angle with m_1 >= {fraction:g} m_cyl", onset, "CAD", "40..50",

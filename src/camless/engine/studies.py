@@ -109,6 +109,8 @@ class CaseSummary:
     T1_ivc_K, T2_ivc_K : float
         Zone temperatures at IVC.
     ivo_cad, ivc_cad : float
+    mixed_zone_onset_cad : float
+        First angle after IVO where the mixed zone holds 1 % of the cylinder mass.
     """
 
     mixing_degree: float
@@ -120,13 +122,15 @@ class CaseSummary:
     T2_ivc_K: float
     ivo_cad: float
     ivc_cad: float
+    mixed_zone_onset_cad: float
 
 
 def summarize(r: TwoZoneResult) -> CaseSummary:
     """Scalar outcomes of a two-zone result."""
     return CaseSummary(r.mixing_degree, r.at("m2_kg", r.ivo_cad), r.at("T2_K", r.ivo_cad),
                        r.at("m2_kg", r.ivc_cad), r.at("m1_kg", r.ivc_cad),
-                       r.at("T1_K", r.ivc_cad), r.at("T2_K", r.ivc_cad), r.ivo_cad, r.ivc_cad)
+                       r.at("T1_K", r.ivc_cad), r.at("T2_K", r.ivc_cad), r.ivo_cad, r.ivc_cad,
+                       r.mixed_zone_onset_cad)
 
 
 def run_case(model: EngineModel, case: StudyCase, eta: float,
@@ -179,8 +183,9 @@ class SensitivityGrid:
     values: dict[str, np.ndarray]
 
 
-#: The summary fields the valve-timing conclusions of sec. 2.4 are read from.
-SENSITIVITY_FIELDS = ("mixing_degree", "m2_ivo_kg", "T2_ivo_K", "m2_ivc_kg")
+#: The summary fields the valve-timing conclusions of sec. 2.4 (and the onset of sec. 2.3.1)
+#: are read from.
+SENSITIVITY_FIELDS = ("mixing_degree", "m2_ivo_kg", "T2_ivo_K", "m2_ivc_kg", "mixed_zone_onset_cad")
 
 
 def sensitivity_grid(model: EngineModel, cases: Sequence[StudyCase], eta: float,

@@ -33,7 +33,22 @@ from camless.engine.params import EngineModel
 from camless.engine.single_zone import valve_flow_traces
 from camless.engine.solver import SolverOptions, integrate, output_grid
 
-__all__ = ["TwoZoneResult", "sigma_form_derivatives", "simulate_two_zone"]
+__all__ = ["ONSET_MASS_FRACTION", "TwoZoneResult", "mixed_zone_onset_cad",
+           "sigma_form_derivatives", "simulate_two_zone"]
+
+#: Share of the cylinder mass at which the mixed zone counts as present (its onset).
+ONSET_MASS_FRACTION = 0.01
+
+
+def mixed_zone_onset_cad(theta_cad, m1_kg, m_cyl_kg, after_cad: float,
+                         fraction: float = ONSET_MASS_FRACTION) -> float:
+    """First crank angle after ``after_cad`` (IVO) where the mixed zone holds ``fraction`` of
+    the cylinder mass [CAD]; nan if it never does (sec. 2.3.1: "the mixed zone is generated
+    after 40 CAD because of a back flow in the beginning of IVO")."""
+    theta = np.asarray(theta_cad, dtype=float)
+    frac = np.asarray(m1_kg, dtype=float) / np.asarray(m_cyl_kg, dtype=float)
+    idx = np.flatnonzero((theta > after_cad) & (frac >= fraction))
+    return float(theta[idx[0]]) if idx.size else float("nan")
 
 
 @dataclass(frozen=True)
@@ -91,6 +106,11 @@ class TwoZoneResult:
         if abs(self.theta_cad[i] - theta_cad) > 1e-9:
             raise KeyError(f"{theta_cad} CAD is not on the output grid")
         return float(getattr(self, name)[i])
+
+    @property
+    def mixed_zone_onset_cad(self) -> float:
+        """First angle after IVO where the mixed zone holds 1 % of the cylinder mass [CAD]."""
+        return mixed_zone_onset_cad(self.theta_cad, self.m1_kg, self.m_cyl_kg, self.ivo_cad)
 
     @property
     def mixing_degree(self) -> float:

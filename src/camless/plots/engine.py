@@ -259,7 +259,7 @@ def plot_sensitivity(max_lift_mm: np.ndarray, ramp_cad: np.ndarray, claim_names:
                               Patch(facecolor="#f4a6a6", edgecolor="k", label="fails"),
                               Patch(facecolor="white", edgecolor="k",
                                     label="n/a: ramps do not fit,\nor a case failed")],
-                     loc="upper center", title="conclusion of sec. 2.4", fontsize=7)
+                     loc="upper center", title="verdict of each conclusion", fontsize=7)
     if changed is not None:
         note = (f"port limit of the flow area vs the\ncurtain at every lift: "
                 f"{int(np.sum(changed))} verdict(s) flipped")
