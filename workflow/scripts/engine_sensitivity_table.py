@@ -7,7 +7,7 @@ import csv
 
 import numpy as np
 
-from camless.artifacts import Data, read_artifact, write_artifact
+from camless.artifacts import Data, atomic_open, read_artifact, write_artifact
 from camless.claims import load_thesis_claims, verdict
 from camless.engine.claims import ClaimValue, study_claims
 from camless.engine.studies import SENSITIVITY_FIELDS
@@ -87,7 +87,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                  "limit changes %d verdicts and the value by up to %.3g %%", name,
                  int(np.nansum(h)), int(np.isfinite(h).sum()), int(changed[c_i].sum()),
                  100 * float(np.nanmax(rel[c_i])) if np.isfinite(rel[c_i]).any() else np.nan)
-    with open(snakemake.output.csv, "w", newline="") as fh:
+    with atomic_open(snakemake.output.csv, newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         for r in rows:

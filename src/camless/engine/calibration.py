@@ -57,7 +57,7 @@ def calibrated_engine_from_config(eng: Mapping[str, Any], calibration_path: str 
 
     Raises :class:`camless.artifacts.ArtifactError` naming the file when it is not a
     calibration artifact or lacks the fitted values, and
-    :class:`camless.configcheck.ConfigError` naming the key for a bad config section.
+    :class:`camless.config.ConfigError` naming the key for a bad config section.
     """
     cal = read_artifact(calibration_path, stage=CALIBRATION_STAGE, require=["Cd", "alpha"])
     cd, alpha = float(cal["Cd"]), float(cal["alpha"])
