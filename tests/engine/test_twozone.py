@@ -198,3 +198,26 @@ def test_invariants_hold_for_random_valve_plans(model, options, seed):
     # the unmixed zone may empty completely (mixing degree 1) but never goes negative
     assert np.isfinite(r.mixing_degree) and r.mixing_degree >= 0.0
     assert np.all(r.m2_kg > -1e-9 * r.m_cyl_kg[0])
+
+
+def test_port_limit_matters_only_above_quarter_lift(model, options):
+    """The flow area min(curtain, port): identical to the curtain of (2.10) at 6 mm (L/D <= 0.2),
+    under 1e-5 apart at 8 mm (only the exhaust valves, L/D 0.267, touch the port, and the
+    blowdown they limit hardly moves the intake), and a large change at 12 mm (L/D 0.35-0.4),
+    where the curtain would overstate the flow area by up to 60 %."""
+    from dataclasses import replace
+
+    from camless.engine.studies import with_lift_profile
+
+    def both(lift_m):
+        capped = with_lift_profile(model, lift_m)
+        curtain = capped.with_(flow=replace(capped.flow, port_limited=False))
+        return [simulate_two_zone(m, 8.0, options=options, flows=False).mixing_degree
+                for m in (capped, curtain)]
+
+    a, b = both(6e-3)
+    assert a == b
+    a, b = both(8e-3)
+    assert abs(a / b - 1) < 1e-5
+    a, b = both(12e-3)
+    assert abs(a / b - 1) > 0.05
