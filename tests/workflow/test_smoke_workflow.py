@@ -95,7 +95,10 @@ def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected):
     planned = _planned_after_edit(smoke, module)
     if expected == "claims*":
         assert "claims" in planned and {"claims_actuator", "claims_engine"} <= planned
-        assert all(r == "claims" or r.startswith("claims_") for r in planned), planned
+        # the engine sensitivity table judges the mixed-zone onset by thesis_claims.csv
+        judged = {"engine_sensitivity_table", "plot_engine_sensitivity"}
+        assert all(r == "claims" or r.startswith("claims_") or r in judged
+                   for r in planned), planned
     else:
         assert planned == expected
     assert _planned_jobs(smoke) == set()
