@@ -10,8 +10,10 @@ solves the linear least-squares problem
     min_d  sum_k |D_i(-j w_k) - T_k D_i(j w_k)|^2 / |D_{i-1}(j w_k)|^2,      D_0 = 1,
 
 over the real coefficients of ``D_i`` (leading coefficient fixed to 1: ``T`` does not depend on
-the scale of ``D``), which at convergence minimizes the output error (3.75)
-``sum_k |T_hat - T_k|^2``.  Frequencies are scaled by ``w_0 = max w_k`` so that the regressor
+the scale of ``D``).  At a fixed point ``D_i = D_{i-1}`` this weighted equation error equals the
+output error (3.75) ``sum_k |T_hat - T_k|^2``, but the fixed point is not in general the
+minimizer of (3.75): with noisy phases it is biased (:func:`polish_allpass` removes the bias by
+Gauss-Newton on (3.75) itself).  Frequencies are scaled by ``w_0 = max w_k`` so that the regressor
 stays well conditioned.  **Stopping rule:** stop when the largest change of a (scaled)
 coefficient is at most ``tol`` times the largest coefficient, or after ``max_iter`` iterations
 (then the result is marked not converged and is not used).

@@ -2,7 +2,8 @@
 
 ``scipy.optimize.least_squares`` over the real coefficients ``P = [a_0..a_{n-1}, b_0..b_{m-1}]``
 (``b_m = 1``) of (3.48), minimizing the wrapped phase error (modulo pi, as T = exp(2 j phi)
-sees it), in the scaled variable ``s / omega_0`` like the SK fit.  The thesis notes that this
+sees it), in the scaled variable ``s / omega_0`` (``omega_0`` the geometric mean of the lowest
+and highest frequency; the SK fit scales by the highest).  The thesis notes that this
 "needs a good initial guess as a general nonlinear least squares problem"; the benchmark starts
 it from a generic guess (all poles and zeros at ``-omega_0``) and compares it with SK.
 """
