@@ -384,22 +384,23 @@ def linear_initial_state(model: NonlinearActuator, f_hz, amplitude) -> np.ndarra
 
     ``x(0) = A Im((j w I - A_1)^-1 B_0)`` with the foundation's linearization.
     """
-    lin = linearize(model.params, model.loop)
-    f = np.atleast_1d(np.asarray(f_hz, dtype=float))
-    s = 2j * np.pi * f
-    X1 = np.linalg.solve(s[:, None, None] * np.eye(5) - lin.A,
-                         np.broadcast_to(lin.B, (f.size, 5, 1)))
+    X1 = _linear_response(model, np.atleast_1d(np.asarray(f_hz, dtype=float)))
     amp = np.atleast_1d(np.asarray(amplitude, dtype=float))
-    return amp[:, None, None] * X1[None, :, :, 0].imag
+    return amp[:, None, None] * X1[None, :, :].imag
 
 
 def linear_state_per_tone(model, f: np.ndarray, amp: np.ndarray) -> np.ndarray:
     """Like :func:`linear_initial_state` for paired (f, A) tones, shape (T, 5)."""
+    return amp[:, None] * _linear_response(model, f).imag
+
+
+def _linear_response(model, f: np.ndarray) -> np.ndarray:
+    """``(j w I - A_1)^-1 B_0`` of the foundation's linearization at each ``f`` [Hz], (F, 5)."""
     lin = linearize(model.params, model.loop)
     s = 2j * np.pi * f
     X1 = np.linalg.solve(s[:, None, None] * np.eye(5) - lin.A,
                          np.broadcast_to(lin.B, (f.size, 5, 1)))
-    return amp[:, None] * X1[:, :, 0].imag
+    return X1[:, :, 0]
 
 
 def sine_sweep(model: NonlinearActuator, f_hz, amplitude,
@@ -571,7 +572,7 @@ def sine_records(model, f_hz, amplitude, *, sample_rate_hz: float, substeps: int
     settle_s, n_samples : array_like, shape (T,)
         Transient time discarded [s] and samples recorded, per tone.
     x_init : ndarray, shape (T, 5), optional
-        Initial shifted state; default the linear periodic state (:func:`linear_initial_state`).
+        Initial shifted state; default the linear periodic state (:func:`linear_state_per_tone`).
     """
     f = np.atleast_1d(np.asarray(f_hz, dtype=float))
     amp = np.broadcast_to(np.asarray(amplitude, dtype=float), f.shape).copy()
