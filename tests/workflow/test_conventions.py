@@ -66,3 +66,11 @@ def test_scripts_write_outputs_atomically(script):
     text = script.read_text()
     plain = re.findall(r"open\(snakemake\.output[^)]*\"w|\.write_text\(|\.to_csv\(", text)
     assert not plain, f"{script.name}: write outputs with camless.artifacts.atomic_open"
+
+
+def test_test_file_names_are_unique():
+    """pytest imports test modules by basename (rootdir-relative, no packages): two
+    ``test_plots.py`` in different strands stop the whole collection."""
+    names = [p.name for p in (REPO / "tests").rglob("test_*.py")]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    assert not dup, f"rename to a strand-specific name: {dup}"
