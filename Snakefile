@@ -16,6 +16,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/actuator.smk"
 include: "workflow/rules/actuator_volterra.smk"
 include: "workflow/rules/engine.smk"
+include: "workflow/rules/imaging.smk"
 include: "workflow/rules/claims.smk"
 
 

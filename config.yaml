@@ -77,6 +77,10 @@ engine:
     # eta of (2.24) for the valve-timing studies: the thesis's optical-engine value (sec. 2.3.2,
     # "best tuned eta of 8").  The imaging strand re-estimates it.
     eta: 8.0
+    # Where the valve-timing studies (engine_study, engine_sensitivity) take eta from: "fixed"
+    # (eta above) or "imaging" (the trusted route of results/imaging/eta_calibration.h5, so the
+    # DAG runs frames -> eta -> studies).  Chosen: fixed, the thesis's value.
+    eta_source: fixed
     # Chosen: the transfer (2.24) is scaled by m2/(m2 + floor), floor = 1e-6 x initial mass, so
     # the unmixed zone empties smoothly (DESIGN.md); no effect while m2 >> floor.
     unmixed_mass_floor_rel: 1.0e-6
@@ -222,3 +226,121 @@ volterra:
     steady_tol: 1.0e-12
     # Chosen: the stage fails if any slope is further than this from its predicted power.
     max_slope_deviation: 0.05
+
+imaging:
+  # Chapter 2 imaging, sec. 2.3.2, eqs. (2.29)-(2.32), Figs. 2.8-2.11: IR frames -> median
+  # filter + K-means (2.30) -> N(theta), in-situ Planck fit (2.32) -> eta by two routes.
+  # Where the frames come from: "synthetic" (rendered from the two-zone model at a known true
+  # eta; the truth is stored apart) or "user" (your frames, imaging.user; README).
+  source: synthetic
+  user:
+    # An HDF5 stack (.h5) or a CSV manifest (.csv: file,crank_angle_cad,cycle per row, image
+    # paths relative to the manifest); README "Bring your own frames" gives the format.
+    path: ""
+    # CSV manifest only: mask images (nonzero = inside the window / excluded).
+    window_mask: ""
+    exclusion_mask: ""
+  synthetic:
+    seed: 20
+    # True eta of the rendered engine.  Chosen: the thesis's calibrated value (sec. 2.3.2).
+    true_eta: 8.0
+    # Sec. 2.3.2: "At 30, 40, 50, 60, and 70 CAD, images are taken ten times in consecutive
+    # cycles".
+    angles_cad: [30.0, 40.0, 50.0, 60.0, 70.0]
+    n_cycles: 10
+    # Chosen: gas-free frames (motored cycles) per angle for the area route's background map.
+    n_background_cycles: 2
+    # Size: 320 x 240 pixels (the speed target's frame); 0.3 mm per pixel fits the 58 mm window
+    # (193 px) with a piston margin.
+    width_px: 320
+    height_px: 240
+    pixel_mm: 0.3
+    layout:
+      # Chosen (the thesis shows the arcs, Fig. 2.8, not their positions): a four-valve head
+      # with the valves of Table 2.1 (34 / 30 mm) inside the 86 mm bore, intake on top,
+      # exhaust below, central spark plug (M14: 7 mm radius, 9 mm excluded, sec. 2.3.2).
+      intake_centers_mm: [[-19.0, 17.0], [19.0, 17.0]]
+      exhaust_centers_mm: [[-16.0, -19.0], [16.0, -19.0]]
+      spark_center_mm: [0.0, 0.0]
+      spark_radius_mm: 7.0
+      exclusion_radius_mm: 9.0
+    scene:
+      # Background parts (sec. 2.3.2: "controlled at relatively lower temperature by the
+      # engine coolant"): head and intake valves at the wall temperature of Table 2.1; exhaust
+      # valves Chosen 50 K hotter; the spark plug hot (Chosen 750 K: "excessively high image
+      # output around the spark plug"); piston at the wall temperature (sec. 2.3.2).
+      T_head_K: 400.0
+      T_intake_valve_K: 400.0
+      T_exhaust_valve_K: 450.0
+      T_spark_K: 750.0
+      T_piston_K: 400.0
+      # Sec. 2.3.2: background "soot emissivity ... very high (~1)"; Chosen 0.95; piston
+      # crown 0.9; sapphire window 0.88 in 3-5 um.
+      eps_background: 0.95
+      eps_piston: 0.9
+      tau_window: 0.88
+      # Unmixed-zone soot: 0.5 dense ("constant soot emissivity of 0.5", sec. 2.3.2, [61]),
+      # Chosen 0.2 sparse over 60 % of the zone (Fig. 2.8 shows both), 1.5 mm transition.
+      eps_dense: 0.5
+      eps_sparse: 0.2
+      dense_fraction: 0.4
+      soot_transition_mm: 1.5
+      # Chosen: 6 mm correlation length of the chaotic structure, a bias of one standard
+      # deviation towards the intake side (the charge enters there), turned over in 200 CAD.
+      structure_length_mm: 6.0
+      intake_bias: 1.0
+      turnover_cad: 200.0
+      # Thickness of the mixing front [mm]: 0 = sharp (issue: tested at 0 and 1 mm).
+      front_mm: 0.0
+      # Chosen: 3 % relative cycle-to-cycle scatter of the mixed-zone area about V1/V.
+      cycle_scatter_rel: 0.03
+    camera:
+      # Chosen: a cooled InSb mid-wave camera, 3-5 um, photon detector (kappa ~ lambda),
+      # 14 bit, full scale at a 800 K blackbody, 2e5 e- full well (shot noise); stripe
+      # (row/column), read noise; fixed hot/dead pixels; Beer-Lambert ambient gap (20 mm +
+      # piston travel, 400 mm attenuation length: tau_amb falls ~7 % from 30 to 70 CAD).
+      band_um: [3.0, 5.0]
+      detector: photon
+      saturation_T_K: 800.0
+      bits: 14
+      full_well_e: 200000.0
+      read_noise_counts: 2.0
+      row_noise_counts: 1.5
+      col_noise_counts: 0.5
+      hot_pixel_fraction: 0.0005
+      dead_pixel_fraction: 0.0005
+      gap_mm: 20.0
+      attenuation_length_mm: 400.0
+  processing:
+    # Sec. 2.3.2: median filter (Chosen 5 px: removes hot/dead pixels and specks below ~1 mm).
+    median_px: 5
+    # beta of (2.30) (not given).  Chosen 0.99: the intensity term leads, the position term
+    # (distance in window radii) keeps clusters compact without cutting the zones.
+    beta: 0.99
+    max_iterations: 100
+    # Chosen decision "a mixed zone exists": >= 1 % of the scored pixels darker than 3 x the
+    # piston (the transparent mixed zone shows the 400 K head; residual soot is >= 6 x brighter).
+    mixed_max_ratio: 3.0
+    mixed_min_fraction: 0.01
+    piston_margin_px: 3
+  calibration:
+    # Sec. 2.3.2: soot emissivity 0.5, so U~_gas,1 = U~_1 / 2; Chosen 0.3 and 0.7 as the
+    # systematic variants of the temperature route.
+    soot_emissivity: 0.5
+    soot_emissivity_range: [0.3, 0.7]
+    # (2.32) fitted to two temperatures (T_2 before inflow, piston at 400 K) identifies two
+    # parameters; Chosen A3 = 1 (the monochromatic Planck form).
+    A3: 1.0
+    T_piston_K: 400.0
+    eta_step: 0.05
+    # Chosen: partial-pixel mixture fractions within 3 px of the front, local levels over 7 px.
+    front_band_px: 3
+    level_radius_px: 7
+    min_frames: 2
+    # Chosen: the area route with partial-pixel fractions (docs/design.md: the mixed zone's gas
+    # gives only ~0.1-1 % of its pixels' signal here, so the temperature route reads the head).
+    trusted_route: area_partial
+  peers:
+    # Issue item 8: scikit-image SLIC superpixels then K-means of their mean intensities.
+    slic_n_segments: 400
+    slic_compactness: 0.05

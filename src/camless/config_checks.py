@@ -14,12 +14,14 @@ from typing import Any
 
 from camless.actuator.checks import check_actuator_config
 from camless.engine.checks import check_engine_config
+from camless.imaging.checks import check_imaging_config
 from camless.volterra.checks import check_volterra_config
 
 __all__ = ["STRAND_CHECKS", "cross_checks"]
 
 #: ``check(config, root) -> Iterator[str]`` of every strand, in config order
-STRAND_CHECKS = (check_actuator_config, check_engine_config, check_volterra_config)
+STRAND_CHECKS = (check_actuator_config, check_engine_config, check_volterra_config,
+                 check_imaging_config)
 
 
 def cross_checks(root: str | Path) -> list[Callable[[Mapping[str, Any]], Iterable[str]]]:

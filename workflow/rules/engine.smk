@@ -17,6 +17,13 @@ ENG_LIFTS_MM, ENG_RAMPS_CAD = sensitivity_axes(ENG["sensitivity"])
 ENG_LIFT_BATCHES = list(range(len(ENG_LIFTS_MM)))
 
 
+def eng_eta_input(wildcards):
+    """The eta calibration, when the studies take eta from imaging (engine.twozone.eta_source)."""
+    if ENG["twozone"]["eta_source"] == "imaging":
+        return {"eta_calibration": f"{RESULTS}/imaging/eta_calibration.h5"}
+    return {}
+
+
 wildcard_constraints:
     study="|".join(ENG_STUDIES),
     batch=r"\d+",
@@ -137,6 +144,7 @@ rule engine_study:
     message:
         "Engine: valve-timing study {wildcards.study} (sec. 2.4)"
     input:
+        unpack(eng_eta_input),
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:
@@ -188,6 +196,7 @@ rule engine_sensitivity:
     message:
         "Engine: lift-profile sensitivity, batch {wildcards.batch} (one maximum lift, all ramps)"
     input:
+        unpack(eng_eta_input),
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:

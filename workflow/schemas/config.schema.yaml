@@ -5,7 +5,7 @@ description: >
   allowed, so that a typo stops the run before any job.
 type: object
 additionalProperties: false
-required: [actuator, engine, volterra]
+required: [actuator, engine, volterra, imaging]
 properties:
   actuator:
     $ref: actuator.schema.yaml
@@ -13,3 +13,5 @@ properties:
     $ref: engine.schema.yaml
   volterra:
     $ref: volterra.schema.yaml
+  imaging:
+    $ref: imaging.schema.yaml

@@ -119,13 +119,18 @@ properties:
   twozone:
     type: object
     additionalProperties: false
-    required: [eta, unmixed_mass_floor_rel, ev_inflow_zone]
+    required: [eta, eta_source, unmixed_mass_floor_rel, ev_inflow_zone]
     properties:
       eta:
         description: mixing parameter eta of (2.24) for the valve-timing studies [-], thesis 8
         type: number
         minimum: 0
         maximum: 1000
+      eta_source:
+        description: >
+          where the valve-timing studies take eta from: fixed (engine.twozone.eta) or imaging
+          (the trusted route of results/imaging/eta_calibration.h5)
+        enum: [fixed, imaging]
       unmixed_mass_floor_rel:
         description: unmixed-zone mass floor relative to the initial mass [-] (chosen)
         type: number

@@ -13,6 +13,7 @@ from camless.engine.studies import (
     with_lift_profile,
 )
 from camless.engine.twozone import simulate_two_zone
+from camless.imaging.eta_calibration import study_eta
 from camless.runlog import stage_log
 
 FIELDS = ("mixing_degree", "m2_ivo_kg", "T2_ivo_K", "m2_ivc_kg")
@@ -25,7 +26,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     model = model_from_config(science["model"]).with_(Cd=float(cal["Cd"]),
                                                       alpha=float(cal["alpha"]))
     opts = SolverOptions.from_config(science["model"]["solver"])
-    eta = float(science["model"]["twozone"]["eta"])
+    eta, eta_source = study_eta(science["model"]["twozone"],
+                                snakemake.input.get("eta_calibration"))
+    log.info("eta = %g (%s)", eta, eta_source)
     lift_mm = float(science["max_lift_mm"])
     ramps = np.asarray(science["ramp_cad"], dtype=float)
     cases = [c for cs in studies_from_config(science["studies"]).values() for c in cs]
@@ -58,6 +61,8 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     science["calibration_params_sha256"] = cal.attrs["params_sha256"]
     data = {
         "max_lift_mm": Data(lift_mm, "mm", "maximum lift of every valve in this batch"),
+        "eta": Data(eta, "1", "mixing parameter eta of (2.24)"),
+        "eta_source": Data(eta_source, "", "where eta came from (engine.twozone.eta_source)"),
         "ramp_cad": Data(ramps, "CAD", "ramp lengths"),
         "case": Data(labels, "", "study/case labels"),
         "feasible": Data(feasible, "", "ramps fit into every valve opening of every case"),

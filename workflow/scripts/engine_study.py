@@ -13,6 +13,7 @@ from camless.engine.studies import (
     studies_from_config,
     summarize,
 )
+from camless.imaging.eta_calibration import study_eta
 from camless.runlog import stage_log
 
 TRACES = ("m1_kg", "m2_kg", "T1_K", "T2_K", "V1_m3", "V2_m3", "mt_kg", "m_cyl_kg", "T_cyl_K",
@@ -31,7 +32,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     model = model_from_config(science["model"]).with_(Cd=float(cal["Cd"]),
                                                       alpha=float(cal["alpha"]))
     opts = SolverOptions.from_config(science["model"]["solver"])
-    eta = float(science["model"]["twozone"]["eta"])
+    eta, eta_source = study_eta(science["model"]["twozone"],
+                                snakemake.input.get("eta_calibration"))
+    log.info("eta = %g (%s)", eta, eta_source)
     cases = studies_from_config({study: {"cases": science["cases"]}})[study]
     theta = common_grid(model, cases, science["model"]["output_step_cad"])
     n, nv = theta.size, len(model.valves)
@@ -70,6 +73,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         "valid": Data(valid, "", "case integrated successfully"),
         "status": Data(status, "", "'ok' or the solver error (case and crank angle)"),
         "eta": Data(eta, "1", "mixing parameter eta of (2.24)"),
+        "eta_source": Data(eta_source, "", "where eta came from (engine.twozone.eta_source)"),
     }
     data |= {k: Data(v, UNITS[k], f"{k} per case (n_cases, n_theta)") for k, v in traces.items()}
     data |= {f"summary/{k}": Data(v, SCALARS[k], f"{k} per case") for k, v in scalars.items()}

@@ -69,7 +69,9 @@ class StackSegmentation:
     labels (n, H, W) int8; cluster_mean, cluster_count (n, 4) by code; piston_mean (n,);
     mixed (n,) bool; n_iter (n,); filtered (n, H, W) uint16; area_labels (n,) mixed-labelled
     fraction of the scored pixels; area_partial (n,) mean partial-pixel mixture fraction;
-    area_variants: name -> (n,) the same with other band/radius settings; has_background (n,).
+    area_variants: name -> (n,) the same with other band/radius settings; has_background (n,);
+    mixed_excess (n,) mean of (U - B)/U over the mixed-labelled pixels, B the gas-free map: the
+    part of the mixed cluster's signal that is not the background's (nan without a map).
     """
 
     labels: np.ndarray
@@ -83,6 +85,7 @@ class StackSegmentation:
     area_partial: np.ndarray
     area_variants: dict
     has_background: np.ndarray
+    mixed_excess: np.ndarray
 
 
 def background_maps(background: np.ndarray, background_theta: np.ndarray, median_px: int
@@ -124,6 +127,7 @@ def segment_stack(frames: np.ndarray, theta_cad: np.ndarray, window: np.ndarray,
     var = _variants(calib.front_band_px, calib.level_radius_px)
     a_var = {k: np.zeros(n) for k in var}
     has_bg = np.zeros(n, bool)
+    excess = np.full(n, np.nan)
     scored = window & ~exclusion
     for k in range(n):
         seg = segment_frame(frames[k], window, exclusion, params, piston)
@@ -135,6 +139,10 @@ def segment_stack(frames: np.ndarray, theta_cad: np.ndarray, window: np.ndarray,
         a_lab[k] = ccount[k, MIXED] / scored.sum()
         bmap = bmaps.get(float(theta_cad[k]))
         has_bg[k] = bmap is not None
+        m = seg.labels == MIXED
+        if bmap is not None and m.any():
+            u = seg.filtered[m].astype(np.float64)
+            excess[k] = float(np.mean((u - bmap[m]) / u))
         f = mixture_fraction_map(seg.filtered, seg.labels, bmap, calib.front_band_px,
                                  calib.level_radius_px)
         a_par[k] = float(np.nanmean(f[scored]))
@@ -142,7 +150,7 @@ def segment_stack(frames: np.ndarray, theta_cad: np.ndarray, window: np.ndarray,
             a_var[name][k] = float(np.nanmean(mixture_fraction_map(seg.filtered, seg.labels,
                                                                    bmap, b, r)[scored]))
     return StackSegmentation(labels, cmean, ccount, pmean, mixed, n_iter, filtered, a_lab, a_par,
-                             a_var, has_bg)
+                             a_var, has_bg, excess)
 
 
 def calibrate_routes(theta_cad: np.ndarray, seg: StackSegmentation, model: ModelTable,
