@@ -337,6 +337,8 @@ imaging:
     front_band_px: 3
     level_radius_px: 7
     min_frames: 2
+    # Chosen: statistical intervals of 2 standard errors (~95 %), before the systematic part.
+    interval_sigma: 2.0
     # Chosen: the area route with partial-pixel fractions (docs/design.md: the mixed zone's gas
     # gives only ~0.1-1 % of its pixels' signal here, so the temperature route reads the head).
     trusted_route: area_partial
@@ -344,3 +346,5 @@ imaging:
     # Issue item 8: scikit-image SLIC superpixels then K-means of their mean intensities.
     slic_n_segments: 400
     slic_compactness: 0.05
+    # Size: SLIC (~0.1 s a frame) runs on the first cycles only, every angle.
+    slic_cycles: 2

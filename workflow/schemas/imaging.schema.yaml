@@ -283,7 +283,7 @@ properties:
     type: object
     additionalProperties: false
     required: [soot_emissivity, soot_emissivity_range, A3, T_piston_K, eta_step, front_band_px,
-               level_radius_px, min_frames, trusted_route]
+               level_radius_px, min_frames, interval_sigma, trusted_route]
     properties:
       soot_emissivity:
         description: soot emissivity of (2.31), U~_gas,1 = eps U~_1 [-], thesis 0.5
@@ -322,13 +322,18 @@ properties:
         type: integer
         minimum: 2
         maximum: 100
+      interval_sigma:
+        description: standard errors spanned by the statistical interval of eta
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
       trusted_route:
         description: route fed to the valve-timing studies
         enum: [temperature, area_labels, area_partial]
   peers:
     type: object
     additionalProperties: false
-    required: [slic_n_segments, slic_compactness]
+    required: [slic_n_segments, slic_compactness, slic_cycles]
     properties:
       slic_n_segments:
         description: SLIC superpixels per frame
@@ -339,4 +344,9 @@ properties:
         description: SLIC compactness (intensity scaled to [0, 1])
         type: number
         exclusiveMinimum: 0
+        maximum: 100
+      slic_cycles:
+        description: SLIC runs on the frames of this many first cycles (size)
+        type: integer
+        minimum: 1
         maximum: 100

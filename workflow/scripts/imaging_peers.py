@@ -27,6 +27,8 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     truth = (read_artifact(snakemake.input.truth, stage="imaging_frames", require=["labels"])
              if "truth" in snakemake.input.keys() else None)
     frames, theta = fr["frames"], fr["crank_angle_cad"]
+    cycle = fr["cycle"]
+    slic_cycles = np.unique(cycle)[:int(peers["slic_cycles"])]
     window = fr["window_mask"].astype(bool)
     excl = fr["exclusion_mask"].astype(bool)
     scored = window & ~excl
@@ -44,13 +46,19 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         t0 = time.perf_counter()
         lab["cv2_kmeans"] = cv2_kmeans_labels(median_filter(frames[i], proc.median_px), scored, k)
         sec["cv2_kmeans"][i] = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        lab["slic"] = slic_labels(median_filter(frames[i], proc.median_px), scored, k,
-                                  int(peers["slic_n_segments"]), float(peers["slic_compactness"]))
-        sec["slic"][i] = time.perf_counter() - t0
+        run = list(METHODS)
+        if cycle[i] in slic_cycles:
+            t0 = time.perf_counter()
+            lab["slic"] = slic_labels(median_filter(frames[i], proc.median_px), scored, k,
+                                      int(peers["slic_n_segments"]),
+                                      float(peers["slic_compactness"]))
+            sec["slic"][i] = time.perf_counter() - t0
+        else:
+            run.remove("slic")
+            sec["slic"][i] = np.nan
         if truth is not None:
             t = truth["labels"][i][scored]
-            for m in METHODS:
+            for m in run:
                 ari[m][i] = adjusted_rand_index(zone_partition(t), zone_partition(lab[m][scored]))
                 ari3[m][i] = adjusted_rand_index(t, lab[m][scored])
     late = theta >= SCORED_FROM_CAD
@@ -58,11 +66,12 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     for m in METHODS:
         a = ari[m][late]
         rows.append({"method": m,
-                     "ari_zone_mean_50_70": f"{np.mean(a):.4f}" if truth is not None else "",
-                     "ari_zone_min_50_70": f"{np.min(a):.4f}" if truth is not None else "",
-                     "ari_3class_mean_50_70": (f"{np.mean(ari3[m][late]):.4f}"
+                     "frames": int(np.isfinite(sec[m]).sum()),
+                     "ari_zone_mean_50_70": f"{np.nanmean(a):.4f}" if truth is not None else "",
+                     "ari_zone_min_50_70": f"{np.nanmin(a):.4f}" if truth is not None else "",
+                     "ari_3class_mean_50_70": (f"{np.nanmean(ari3[m][late]):.4f}"
                                                if truth is not None else ""),
-                     "ms_per_frame_median": f"{1e3 * np.median(sec[m]):.2f}"})
+                     "ms_per_frame_median": f"{1e3 * np.nanmedian(sec[m]):.2f}"})
         log.info("%s", rows[-1])
     with open(snakemake.output.csv, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -73,7 +82,8 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     for m in METHODS:
         data |= {f"{m}/ari_zone": Data(ari[m], "1", "ARI, mixed vs unmixed (nan: no truth)"),
                  f"{m}/ari_3class": Data(ari3[m], "1", "ARI, mixed / sparse / dense"),
-                 f"{m}/seconds": Data(sec[m], "s", "wall time per frame incl. median filter")}
+                 f"{m}/seconds": Data(sec[m], "s", "wall time per frame incl. median filter (nan: "
+                                     "not run)")}
     science["frames_params_sha256"] = fr.attrs["params_sha256"]
     write_artifact(snakemake.output.h5, stage=snakemake.rule, params=science,
                    code_sha256=snakemake.params.code, data=data)

@@ -47,7 +47,8 @@ class CalibrationParams:
     the fit; front_band_px, level_radius_px : the partial-pixel mixture fraction's band and local
     window, each varied (band +-1 px, radius x0.5 and x2) for the area route's systematic
     allowance, together with the hard-label area (as if the front lay within a pixel);
-    min_frames : fewest estimates per angle; trusted_route : the route fed to the valve-timing
+    min_frames : fewest estimates per angle; interval_sigma : standard errors of the statistical
+    interval; trusted_route : the route fed to the valve-timing
     studies.
     """
 
@@ -59,6 +60,7 @@ class CalibrationParams:
     front_band_px: int = 3
     level_radius_px: int = 7
     min_frames: int = 2
+    interval_sigma: float = 2.0
     trusted_route: str = "area_partial"
 
 
@@ -172,11 +174,11 @@ def calibrate_routes(theta_cad: np.ndarray, seg: StackSegmentation, model: Model
             zi, ~seg.mixed, T2_model_K, calib.T_piston_K, eps, calib.A3).T1_K
     routes = {
         "temperature": calibrate("temperature", theta, thermo.T1_K, model, "T1_K", grid, t_var,
-                                 calib.min_frames),
+                                 calib.min_frames, calib.interval_sigma),
         "area_labels": calibrate("area_labels", theta, seg.area_labels, model, "V1_fraction",
-                                 grid, None, calib.min_frames),
+                                 grid, None, calib.min_frames, calib.interval_sigma),
         "area_partial": calibrate("area_partial", theta, seg.area_partial, model, "V1_fraction",
                                   grid, seg.area_variants | {"hard_labels": seg.area_labels},
-                                  calib.min_frames),
+                                  calib.min_frames, calib.interval_sigma),
     }
     return routes, zi, thermo

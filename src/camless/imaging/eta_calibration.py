@@ -10,8 +10,8 @@ Two routes against the engine strand's eta sweep (Fig. 2.6), side by side:
 Both fit every imaged angle at once, each angle weighted by its cycle-to-cycle scatter: chi^2(eta)
 = sum_theta (mean(theta) - model(theta; eta))^2 / se(theta)^2, se the standard error over cycles;
 the model is interpolated in eta (monotone cubic, PCHIP) on a fine grid.  The statistical interval
-is chi^2 <= chi^2_min + s (s = max(1, chi^2_min/dof), widened when the scatter does not explain
-the misfit); the systematic allowance is the spread of the estimates of variant analyses (another
+is chi^2 <= chi^2_min + sigma^2 s (sigma = 2: about 95 %; s = max(1, chi^2_min/dof), widened
+when the scatter does not explain the misfit); the systematic allowance is the spread of the estimates of variant analyses (another
 soot emissivity, another front treatment), added in quadrature on each side.
 """
 
@@ -110,12 +110,14 @@ class EtaEstimate:
 
 
 def fit_eta(theta_cad, values, model: ModelTable, name: str, eta_grid: np.ndarray,
-            min_frames: int = 2) -> tuple:
+            min_frames: int = 2, sigma: float = 2.0) -> tuple:
     """Weighted least squares of ``values`` (per frame) against the model curve ``name``.
 
     Angles with fewer than ``min_frames`` finite values, without scatter (e.g. no mixed zone in
     any frame), or where the model is undefined (empty mixed zone) at some eta of the grid, are
     left out.
+
+    The statistical interval is chi^2 <= chi^2_min + sigma^2 s (``sigma`` standard errors).
 
     Returns (eta_hat, stat_lo, stat_hi, chi2 on the grid, chi2_min, dof, angles, mean, se).
     """
@@ -132,17 +134,17 @@ def fit_eta(theta_cad, values, model: ModelTable, name: str, eta_grid: np.ndarra
     cmin = float(chi2[i])
     dof = max(int(use.sum()) - 1, 1)
     scale = max(1.0, cmin / dof)
-    inside = np.flatnonzero(chi2 <= cmin + scale)
+    inside = np.flatnonzero(chi2 <= cmin + sigma**2 * scale)
     return (float(eta_grid[i]), float(eta_grid[inside.min()]), float(eta_grid[inside.max()]),
             chi2, cmin, dof, model.theta_cad[use], mean[use], se[use])
 
 
 def calibrate(route: str, theta_cad, values, model: ModelTable, name: str,
               eta_grid: np.ndarray, variants: Mapping[str, np.ndarray] | None = None,
-              min_frames: int = 2) -> EtaEstimate:
+              min_frames: int = 2, sigma: float = 2.0) -> EtaEstimate:
     """Fit eta and add the systematic allowance from ``variants`` (name -> per-frame values)."""
     eta, slo, shi, chi2, cmin, dof, ang, mean, se = fit_eta(theta_cad, values, model, name,
-                                                            eta_grid, min_frames)
+                                                            eta_grid, min_frames, sigma)
     sys = {}
     for vname, vals in (variants or {}).items():
         sys[vname] = fit_eta(theta_cad, vals, model, name, eta_grid, min_frames)[0]

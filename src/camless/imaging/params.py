@@ -62,4 +62,5 @@ def calibration_from_config(cal: Mapping[str, Any]) -> CalibrationParams:
         A3=None if a3 is None else float(a3), T_piston_K=float(cal["T_piston_K"]),
         eta_step=float(cal["eta_step"]), front_band_px=int(cal["front_band_px"]),
         level_radius_px=int(cal["level_radius_px"]), min_frames=int(cal["min_frames"]),
+        interval_sigma=float(cal["interval_sigma"]),
         trusted_route=str(cal["trusted_route"]))

@@ -6,8 +6,8 @@ their clusters are named by increasing mean intensity like the thesis's (mixed, 
 
 - ``cv2_kmeans``: OpenCV's K-means (squared Euclidean cost, k-means++ seeding, fixed RNG seed) on
   the intensities alone;
-- ``slic``: SLIC superpixels (Achanta et al. 2012) of the intensity image inside the scored
-  pixels, then cv2.kmeans of the superpixels' mean intensities.
+- ``slic``: SLIC superpixels (Achanta et al. 2012) of the intensity image, then cv2.kmeans of
+  the superpixels' mean intensities over the scored pixels.
 """
 
 from __future__ import annotations
@@ -52,7 +52,8 @@ def slic_labels(filtered: np.ndarray, scored: np.ndarray, k: int, n_segments: in
     img = filtered.astype(np.float64)
     lo, hi = np.percentile(img[scored], [1.0, 99.0])
     img = (img - lo) / max(hi - lo, 1e-12)
-    sp = slic(img, n_segments=n_segments, compactness=compactness, mask=scored,
+    # the whole frame (SLIC's masked path is ~4x slower); superpixel means over scored pixels
+    sp = slic(np.clip(img, 0.0, 1.0), n_segments=n_segments, compactness=compactness,
               channel_axis=None, start_label=1)
     ids = sp[scored]
     n = int(ids.max()) + 1

@@ -20,7 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-__all__ = ["SegmentationParams", "FrameSegmentation", "kmeans_thesis", "median_filter",
+__all__ = ["SegmentationParams", "FrameSegmentation", "kmeans_thesis",
+           "kmeans_thesis_reference", "median_filter",
            "mixed_zone_present", "segment_frame", "mixture_fraction_map", "label_codes"]
 
 #: segmentation labels (as the truth's): 0 not scored, 1 mixed, 2 sparse soot, 3 dense soot
@@ -143,6 +144,35 @@ def kmeans_thesis(u: np.ndarray, px: np.ndarray, py: np.ndarray, k: int, beta: f
     rank = np.empty(k, dtype=np.int64)
     rank[order] = np.arange(k)
     return rank[labels], mu[order], int(n_iter)
+
+
+def kmeans_thesis_reference(u, px, py, init_u, beta: float, max_iterations: int = 100
+                            ) -> tuple[np.ndarray, np.ndarray, int]:
+    """Plain-NumPy K-means with the cost (2.30), the same iteration as :func:`kmeans_thesis`.
+
+    The slow reference for tests and benchmarks (vectorized over pixels and clusters).
+    """
+    u, px, py = (np.asarray(a, dtype=np.float64) for a in (u, px, py))
+    mu = np.array(init_u, dtype=np.float64)
+    k = mu.size
+    mx, my = np.full(k, px.mean()), np.full(k, py.mean())
+    labels = np.full(u.size, -1)
+    it = 0
+    for it in range(1, max_iterations + 1):
+        cost = (beta * (u[:, None] - mu[None, :]) ** 2
+                + (1.0 - beta) * np.hypot(px[:, None] - mx[None, :], py[:, None] - my[None, :]))
+        new = np.argmin(cost, axis=1)
+        if it > 1 and np.array_equal(new, labels):
+            break
+        labels = new
+        for j in range(k):
+            sel = labels == j
+            if sel.any():
+                mu[j], mx[j], my[j] = u[sel].mean(), px[sel].mean(), py[sel].mean()
+    order = np.argsort(mu)
+    rank = np.empty(k, dtype=np.int64)
+    rank[order] = np.arange(k)
+    return rank[labels], mu[order], it
 
 
 def mixed_zone_present(u_scored: np.ndarray, piston_level: float, max_ratio: float,
