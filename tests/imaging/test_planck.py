@@ -17,7 +17,7 @@ from camless.imaging.planck import (
 def test_band_radiance_matches_adaptive_quadrature():
     band = Band(3.0, 5.0, "photon")
     for T in (300.0, 400.0, 700.0, 1500.0):
-        ref = quad(lambda lam: lam / 5e-6 * blackbody_emittance(lam, T), 3e-6, 5e-6,
+        ref = quad(lambda lam, T=T: lam / 5e-6 * blackbody_emittance(lam, T), 3e-6, 5e-6,
                    epsabs=0, epsrel=1e-12)[0]
         assert band_radiance(T, band) == pytest.approx(ref, rel=1e-10)
 

@@ -11,8 +11,9 @@ Both fit every imaged angle at once, each angle weighted by its cycle-to-cycle s
 = sum_theta (mean(theta) - model(theta; eta))^2 / se(theta)^2, se the standard error over cycles;
 the model is interpolated in eta (monotone cubic, PCHIP) on a fine grid.  The statistical interval
 is chi^2 <= chi^2_min + sigma^2 s (sigma = 2: about 95 %; s = max(1, chi^2_min/dof), widened
-when the scatter does not explain the misfit); the systematic allowance is the spread of the estimates of variant analyses (another
-soot emissivity, another front treatment), added in quadrature on each side.
+when the scatter does not explain the misfit); the systematic allowance is the spread of the
+estimates of variant analyses (another soot emissivity, another front treatment), added in
+quadrature on each side.
 """
 
 from __future__ import annotations
