@@ -14,3 +14,10 @@ volterra:
     n_check_tuples: 1
   spectra:
     n_frequencies: 25
+imaging:
+  # Sizes only: 4 cycles per angle (20 frames), one gas-free frame per angle, SLIC on one cycle.
+  synthetic:
+    n_cycles: 4
+    n_background_cycles: 1
+  peers:
+    slic_cycles: 1

@@ -69,6 +69,21 @@ BAD = [
                                            "x_peq_mm < 3.98"]),
     ("actuator.h1.f_min_Hz", 200.0, ["actuator.h1.f_min_Hz", "actuator.h1.f_max_Hz"]),
     ("actuator.table", "data/actuator/nonexistent.csv", ["actuator.table", "does not exist"]),
+    # imaging (sec. 2.3.2)
+    ("imaging.source", "camera", ["imaging.source", "synthetic", "user"]),
+    ("imaging.synthetic.n_cycles", 1, ["imaging.synthetic.n_cycles", ">= 2"]),
+    ("imaging.synthetic.n_cycles", 500, ["imaging.synthetic.n_cycles", "<= 100"]),
+    ("imaging.processing.beta", 1.5, ["imaging.processing.beta", "<= 1"]),
+    ("imaging.processing.median_px", 7, ["imaging.processing.median_px", "3", "5"]),
+    ("imaging.calibration.trusted_route", "best", ["imaging.calibration.trusted_route",
+                                                   "area_partial"]),
+    ("imaging.user.path", "frames.tif", ["imaging.user.path", "h5|csv"]),
+    ("imaging.synthetic.scene.front", 1.0, ["unknown key 'imaging.synthetic.scene.front'"]),
+    ("imaging.synthetic.true_eta", 40.0, ["imaging.synthetic.true_eta", "eta sweep"]),
+    ("imaging.synthetic.scene.eps_sparse", 0.7, ["eps_sparse", "smaller emissivity"]),
+    ("imaging.source", "user", ["imaging.user.path", "no frames file"]),
+    ("imaging.synthetic.n_cycles", 100, ["imaging.synthetic", "pixels in all"]),
+    ("engine.twozone.eta_source", "images", ["engine.twozone.eta_source", "fixed", "imaging"]),
 ]
 
 

@@ -17,11 +17,12 @@ ENG_LIFTS_MM, ENG_RAMPS_CAD = sensitivity_axes(ENG["sensitivity"])
 ENG_LIFT_BATCHES = list(range(len(ENG_LIFTS_MM)))
 
 
-def eng_eta_input(wildcards):
-    """The eta calibration, when the studies take eta from imaging (engine.twozone.eta_source)."""
-    if ENG["twozone"]["eta_source"] == "imaging":
-        return {"eta_calibration": f"{RESULTS}/imaging/eta_calibration.h5"}
-    return {}
+# The eta calibration is an input of the studies when they take eta from imaging.
+ENG_ETA_INPUT = (
+    {"eta_calibration": f"{RESULTS}/imaging/eta_calibration.h5"}
+    if ENG["twozone"]["eta_source"] == "imaging"
+    else {}
+)
 
 
 wildcard_constraints:
@@ -144,7 +145,7 @@ rule engine_study:
     message:
         "Engine: valve-timing study {wildcards.study} (sec. 2.4)"
     input:
-        unpack(eng_eta_input),
+        **ENG_ETA_INPUT,
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:
@@ -196,7 +197,7 @@ rule engine_sensitivity:
     message:
         "Engine: lift-profile sensitivity, batch {wildcards.batch} (one maximum lift, all ramps)"
     input:
-        unpack(eng_eta_input),
+        **ENG_ETA_INPUT,
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:

@@ -13,18 +13,14 @@ IMG_FRAMES_SCIENCE = (
 )
 
 
-def imaging_truth(wildcards):
-    """The ground truth, for the stages that score against it (synthetic frames only)."""
-    return {"truth": f"{RESULTS}/imaging/truth.h5"} if IMG_SYNTHETIC else {}
-
-
-def imaging_user_inputs(wildcards):
-    """The user's frames file and, for a CSV manifest, its mask images."""
-    paths = {"frames": IMG["user"]["path"]}
-    if IMG["user"]["path"].endswith(".csv"):
-        paths |= {"window_mask": IMG["user"]["window_mask"],
-                  "exclusion_mask": IMG["user"]["exclusion_mask"]}
-    return paths
+# The ground truth, for the stages that score against it (synthetic frames only).
+IMG_TRUTH = {"truth": f"{RESULTS}/imaging/truth.h5"} if IMG_SYNTHETIC else {}
+# The user's frames file and, for a CSV manifest, its mask images.
+IMG_USER_INPUTS = {"frames": IMG["user"]["path"]} | (
+    {"window_mask": IMG["user"]["window_mask"], "exclusion_mask": IMG["user"]["exclusion_mask"]}
+    if IMG["user"]["path"].endswith(".csv")
+    else {}
+)
 
 
 if IMG_SYNTHETIC:
@@ -59,7 +55,7 @@ else:
         message:
             "Imaging: import and validate the user's frames {IMG[user][path]}"
         input:
-            unpack(imaging_user_inputs),
+            **IMG_USER_INPUTS,
         output:
             frames=f"{RESULTS}/imaging/frames.h5",
         params:
@@ -125,7 +121,7 @@ rule imaging_peers:
     message:
         "Imaging: thesis cost (2.30) beside cv2.kmeans and scikit-image SLIC (ARI, time)"
     input:
-        unpack(imaging_truth),
+        **IMG_TRUTH,
         frames=f"{RESULTS}/imaging/frames.h5",
         segmentation=rules.imaging_segmentation.output[0],
     output:
@@ -154,7 +150,7 @@ rule plot_imaging:
     message:
         "Imaging: Figs. 2.8, 2.10, 2.11"
     input:
-        unpack(imaging_truth),
+        **IMG_TRUTH,
         frames=f"{RESULTS}/imaging/frames.h5",
         segmentation=rules.imaging_segmentation.output[0],
         eta_calibration=rules.imaging_eta_calibration.output[0],
@@ -195,7 +191,7 @@ rule claims_imaging:
     message:
         "Imaging: thesis claims from the artifacts"
     input:
-        unpack(imaging_truth),
+        **IMG_TRUTH,
         eta_calibration=rules.imaging_eta_calibration.output[0],
         peers=rules.imaging_peers.output.h5,
     output:

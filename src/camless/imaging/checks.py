@@ -14,8 +14,8 @@ from camless.engine.table import TableError, load_table_2_1
 __all__ = ["MAX_PIXELS", "check_imaging_config"]
 
 #: bound on frames x pixels of one synthetic run (each pixel costs ~10 bytes over frames, truth
-#: and labels): 5e7 pixels is ~0.5 GB, 13 x the default 50 frames of 320 x 240
-MAX_PIXELS = 50_000_000
+#: and labels, more while rendering): 2e7 pixels is ~0.2-0.5 GB, 4 x the default 60 frames
+MAX_PIXELS = 20_000_000
 
 
 def check_imaging_config(config: Mapping[str, Any], root: str | Path = ".") -> Iterator[str]:

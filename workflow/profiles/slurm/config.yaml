@@ -58,3 +58,11 @@ set-resources:
   engine_sensitivity:
     runtime: 15
     mem_mb: 1000
+  # Imaging strand: the synthetic frames (frames, truth and rendering buffers) and the peer
+  # segmentations (SLIC ~0.1 s a frame); every other imaging rule fits the defaults.
+  imaging_frames:
+    runtime: 10
+    mem_mb: 1000
+  imaging_peers:
+    runtime: 10
+    mem_mb: 1000
