@@ -73,7 +73,8 @@ class Engine:
         seg = segment_stack(fs.frames, fs.crank_angle_cad, fs.window_mask, fs.exclusion_mask,
                             self.proc, self.calib, fs.background, fs.background_crank_angle_cad)
         T2 = np.interp(fs.crank_angle_cad, self.theta, self.T2)
-        routes, zi, thermo = calibrate_routes(fs.crank_angle_cad, seg, self.table, self.calib, T2)
+        routes, zi, thermo = calibrate_routes(fs.crank_angle_cad, seg, self.table, self.calib, T2,
+                                              fs.cycle)
         return seg, routes, zi, thermo
 
 

@@ -39,7 +39,9 @@ def test_temperature_route_reads_the_background(engine, default_run):
 def test_unmixed_temperature_and_normalization(engine, default_run):
     fs, truth, seg, routes, zi, thermo = default_run
     T2 = np.interp(fs.crank_angle_cad, engine.theta, engine.T2)
-    assert np.nanmax(np.abs(thermo.T2_K - T2)) < 40.0
+    # per angle within 25 K of the model (single frames scatter with the soot pattern)
+    err = (thermo.T2_K - T2).reshape(len(engine.angles), -1).mean(axis=1)
+    assert np.max(np.abs(err)) < 25.0
     # N(theta) follows the ambient transmissivity the frames were rendered with
     from camless.engine.geometry import piston_position
     from camless.imaging.optics import ambient_transmissivity
@@ -51,13 +53,27 @@ def test_unmixed_temperature_and_normalization(engine, default_run):
     assert N == pytest.approx(tau / tau[0], rel=3e-3)
 
 
+SWEEP_SEEDS = range(11, 21)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("true_eta", [8.0, 32.0])
 @pytest.mark.parametrize("front_mm", [0.0, 1.0])
-@pytest.mark.parametrize("seed", [11, 12, 13])
-def test_recovery_sweep(engine, true_eta, front_mm, seed):
-    fs, truth = engine.frames(eta=true_eta, front_mm=front_mm, seed=seed)
-    seg, routes, zi, thermo = engine.chain(fs)
-    _check_trusted(routes, true_eta)
-    print(f"eta {true_eta} front {front_mm} seed {seed}: "
-          + ", ".join(f"{k} {v.eta:.2f} [{v.lo:.2f}, {v.hi:.2f}]" for k, v in routes.items()))
+def test_recovery_sweep(engine, true_eta, front_mm):
+    """Ten seeds: every trusted estimate within 2 of the truth; the ~95 % intervals (2 standard
+    errors plus the systematic variants) cover the truth in at least 9 of 10 (a 95 % interval
+    that covered in every seed would be too wide or chosen after the fact)."""
+    covered, worst = 0, 0.0
+    for seed in SWEEP_SEEDS:
+        fs, truth = engine.frames(eta=true_eta, front_mm=front_mm, seed=seed)
+        seg, routes, zi, thermo = engine.chain(fs)
+        r = routes["area_partial"]
+        covered += r.lo <= true_eta <= r.hi
+        worst = max(worst, abs(r.eta - true_eta))
+        assert not r.at_edge
+        print(f"eta {true_eta} front {front_mm} seed {seed}: "
+              + ", ".join(f"{k} {v.eta:.2f} [{v.lo:.2f}, {v.hi:.2f}]" for k, v in routes.items()))
+    print(f"eta {true_eta} front {front_mm}: max |delta eta| {worst:.2f}, covered "
+          f"{covered}/{len(SWEEP_SEEDS)}")
+    assert worst <= 2.0
+    assert covered >= 9

@@ -45,8 +45,9 @@ class CalibrationParams:
     variants for the temperature route's systematic allowance; A3 : fixed A_3 of (2.32) or None;
     T_piston_K : the piston's assumed temperature (the wall's, Table 2.1); eta_step : grid step of
     the fit; front_band_px, level_radius_px : the partial-pixel mixture fraction's band and local
-    window, each varied (band +-1 px, radius x0.5 and x2) for the area route's systematic
-    allowance, together with the hard-label area (as if the front lay within a pixel);
+    window, each varied (band +-1 px, radius x0.5 and x2, and a 3 px median for the front's
+    intensities) for the area route's systematic allowance, together with the hard-label area
+    (as if the front lay within a pixel);
     min_frames : fewest estimates per angle; interval_sigma : standard errors of the statistical
     interval; trusted_route : the route fed to the valve-timing
     studies.
@@ -115,8 +116,11 @@ def segment_stack(frames: np.ndarray, theta_cad: np.ndarray, window: np.ndarray,
     """Segment every frame (thesis scheme) and measure the mixed-zone area fraction."""
     n = frames.shape[0]
     piston = piston_mask(window, params.piston_margin_px)
-    bmaps = ({} if background is None or len(background) == 0
-             else background_maps(background, background_theta, params.median_px))
+    no_bg = background is None or len(background) == 0
+    bmaps = {} if no_bg else background_maps(background, background_theta, params.median_px)
+    # variant: the front's partial fractions from a 3 px median (the filter's own bias)
+    alt_px = 3 if params.median_px != 3 else 1
+    bmaps_alt = {} if no_bg else background_maps(background, background_theta, alt_px)
     labels = np.zeros(frames.shape, np.int8)
     filtered = np.zeros(frames.shape, frames.dtype)
     cmean = np.full((n, 4), np.nan)
@@ -127,7 +131,7 @@ def segment_stack(frames: np.ndarray, theta_cad: np.ndarray, window: np.ndarray,
     a_lab = np.zeros(n)
     a_par = np.zeros(n)
     var = _variants(calib.front_band_px, calib.level_radius_px)
-    a_var = {k: np.zeros(n) for k in var}
+    a_var = {k: np.zeros(n) for k in list(var) + [f"median_{alt_px}px"]}
     has_bg = np.zeros(n, bool)
     excess = np.full(n, np.nan)
     scored = window & ~exclusion
@@ -151,16 +155,21 @@ def segment_stack(frames: np.ndarray, theta_cad: np.ndarray, window: np.ndarray,
         for name, (b, r) in var.items():
             a_var[name][k] = float(np.nanmean(mixture_fraction_map(seg.filtered, seg.labels,
                                                                    bmap, b, r)[scored]))
+        f_alt = mixture_fraction_map(median_filter(frames[k], alt_px), seg.labels,
+                                     bmaps_alt.get(float(theta_cad[k])), calib.front_band_px,
+                                     calib.level_radius_px)
+        a_var[f"median_{alt_px}px"][k] = float(np.nanmean(f_alt[scored]))
     return StackSegmentation(labels, cmean, ccount, pmean, mixed, n_iter, filtered, a_lab, a_par,
                              a_var, has_bg, excess)
 
 
 def calibrate_routes(theta_cad: np.ndarray, seg: StackSegmentation, model: ModelTable,
-                     calib: CalibrationParams, T2_model_K: np.ndarray
+                     calib: CalibrationParams, T2_model_K: np.ndarray, cycles=None
                      ) -> tuple[dict[str, EtaEstimate], ZonalIntensities, Thermometry]:
     """eta by every route of :data:`ROUTES` (frames without a mixed zone count as area 0).
 
-    ``T2_model_K``: the model's unmixed temperature at each frame's angle (eta-independent).
+    ``T2_model_K``: the model's unmixed temperature at each frame's angle (eta-independent);
+    ``cycles``: each frame's cycle, for the delete-one-cycle jackknife of the intervals.
     """
     theta = np.asarray(theta_cad, float)
     N, _ = normalizing_factor(theta, seg.piston_mean)
@@ -174,11 +183,11 @@ def calibrate_routes(theta_cad: np.ndarray, seg: StackSegmentation, model: Model
             zi, ~seg.mixed, T2_model_K, calib.T_piston_K, eps, calib.A3).T1_K
     routes = {
         "temperature": calibrate("temperature", theta, thermo.T1_K, model, "T1_K", grid, t_var,
-                                 calib.min_frames, calib.interval_sigma),
+                                 calib.min_frames, calib.interval_sigma, cycles),
         "area_labels": calibrate("area_labels", theta, seg.area_labels, model, "V1_fraction",
-                                 grid, None, calib.min_frames, calib.interval_sigma),
+                                 grid, None, calib.min_frames, calib.interval_sigma, cycles),
         "area_partial": calibrate("area_partial", theta, seg.area_partial, model, "V1_fraction",
                                   grid, seg.area_variants | {"hard_labels": seg.area_labels},
-                                  calib.min_frames, calib.interval_sigma),
+                                  calib.min_frames, calib.interval_sigma, cycles),
     }
     return routes, zi, thermo

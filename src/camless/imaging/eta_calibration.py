@@ -140,12 +140,48 @@ def fit_eta(theta_cad, values, model: ModelTable, name: str, eta_grid: np.ndarra
             chi2, cmin, dof, model.theta_cad[use], mean[use], se[use])
 
 
+def jackknife_se(theta_cad, values, cycles, model: ModelTable, name: str, eta_grid,
+                 min_frames: int = 2) -> tuple[float, int]:
+    """Delete-one-cycle jackknife standard error of the fitted eta, and the number of cycles.
+
+    Leaving out whole cycles keeps whatever the frames of one cycle share (the structure of the
+    mixed zone) together, which the per-angle chi^2 treats as independent.
+    """
+    cyc = np.asarray(cycles)
+    ids = np.unique(cyc)
+    if ids.size < 3:
+        return float("nan"), int(ids.size)
+    etas = []
+    for c in ids:
+        keep = cyc != c
+        try:
+            etas.append(fit_eta(np.asarray(theta_cad)[keep], np.asarray(values)[keep], model,
+                                name, eta_grid, min_frames)[0])
+        except ValueError:
+            return float("nan"), int(ids.size)
+    etas = np.array(etas)
+    n = etas.size
+    return float(np.sqrt((n - 1) / n * np.sum((etas - etas.mean()) ** 2))), n
+
+
 def calibrate(route: str, theta_cad, values, model: ModelTable, name: str,
               eta_grid: np.ndarray, variants: Mapping[str, np.ndarray] | None = None,
-              min_frames: int = 2, sigma: float = 2.0) -> EtaEstimate:
-    """Fit eta and add the systematic allowance from ``variants`` (name -> per-frame values)."""
+              min_frames: int = 2, sigma: float = 2.0, cycles=None) -> EtaEstimate:
+    """Fit eta and add the systematic allowance from ``variants`` (name -> per-frame values).
+
+    With ``cycles`` (per frame) the statistical interval is widened, where needed, to
+    eta +- t * SE_jackknife, t the Student quantile of the ``sigma`` coverage for the number of
+    cycles less one.
+    """
+    from scipy.stats import norm, t
+
     eta, slo, shi, chi2, cmin, dof, ang, mean, se = fit_eta(theta_cad, values, model, name,
                                                             eta_grid, min_frames, sigma)
+    if cycles is not None:
+        se_j, n_c = jackknife_se(theta_cad, values, cycles, model, name, eta_grid, min_frames)
+        if np.isfinite(se_j):
+            half = float(t.ppf(norm.cdf(sigma), n_c - 1)) * se_j
+            slo, shi = min(slo, eta - half), max(shi, eta + half)
     sys = {}
     for vname, vals in (variants or {}).items():
         sys[vname] = fit_eta(theta_cad, vals, model, name, eta_grid, min_frames)[0]

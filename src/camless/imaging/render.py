@@ -27,6 +27,7 @@ returned apart from the frames.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -162,14 +163,18 @@ class Truth:
     eps_mixed: np.ndarray
 
 
+@functools.lru_cache(maxsize=8)
+def _gaussian_filter(h: int, w: int, length_px: float) -> np.ndarray:
+    ky = np.fft.fftfreq(h)[:, None]
+    kx = np.fft.rfftfreq(w)[None, :]
+    return np.exp(-2.0 * (np.pi * length_px) ** 2 * (kx**2 + ky**2))
+
+
 def smooth_field(rng: np.random.Generator, shape: tuple[int, int], length_px: float) -> np.ndarray:
     """Seeded Gaussian random field with correlation length ``length_px``, unit variance."""
     h, w = shape
     noise = rng.standard_normal((h, w))
-    ky = np.fft.fftfreq(h)[:, None]
-    kx = np.fft.rfftfreq(w)[None, :]
-    filt = np.exp(-2.0 * (np.pi * length_px) ** 2 * (kx**2 + ky**2))
-    g = np.fft.irfft2(np.fft.rfft2(noise) * filt, s=(h, w))
+    g = np.fft.irfft2(np.fft.rfft2(noise) * _gaussian_filter(h, w, float(length_px)), s=(h, w))
     return (g - g.mean()) / g.std()
 
 
@@ -203,10 +208,10 @@ def _camera(U: np.ndarray, cam: CameraParams, u_sat: float, rng: np.random.Gener
     fs = cam.full_scale
     counts = U / u_sat * fs
     e_per_count = cam.full_well_e / fs
-    shot = np.sqrt(np.maximum(counts, 0.0) / e_per_count)
+    # shot and read noise are independent Gaussians: one draw with the summed variance
+    sigma = np.sqrt(np.maximum(counts, 0.0) / e_per_count + cam.read_noise_counts**2)
     h, w = U.shape
-    noisy = (counts + shot * rng.standard_normal((h, w))
-             + cam.read_noise_counts * rng.standard_normal((h, w))
+    noisy = (counts + sigma * rng.standard_normal((h, w))
              + cam.row_noise_counts * rng.standard_normal((h, 1))
              + cam.col_noise_counts * rng.standard_normal((1, w)))
     noisy[hot] = fs
@@ -273,7 +278,7 @@ def render(view: ViewGeometry, scene: SceneParams, camera: CameraParams, zones: 
             g1, g2 = cyc_fields[c]
             psi = np.cos(phase) * g1 + np.sin(phase) * g2 - scene.intake_bias * y / r_win
             target = float(np.clip(zones.V1_fraction[a] * scatter[a, c], 0.0, 0.98))
-            grad = _gradient(psi)
+            grad = _gradient(psi) if front_px > 0 else psi
             level = _level_for_fraction(psi[scored], grad[scored], front_px, target)
             f = _front(psi, grad, level, front_px) if target > 0 else np.zeros((h, w))
             f[~window] = 0.0

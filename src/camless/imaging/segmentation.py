@@ -269,7 +269,8 @@ def mixture_fraction_map(filtered: np.ndarray, labels: np.ndarray,
 
     Away from the mixed zone's boundary f is the segmentation label (1 mixed, 0 unmixed).  Within
     ``band_px`` of it, f = (L_u - U)/(L_u - L_m), linear between the local unmixed level L_u (mean
-    of the unmixed-labelled pixels within ``radius_px``) and the local mixed level L_m: the
+    of the unmixed-labelled pixels outside the band within ``radius_px``; of the pixel's own soot
+    class where it is labelled sparse or dense) and the local mixed level L_m: the
     gas-free background map at this angle when given (the mixed zone is nearly transparent), else
     the mean of the mixed-labelled pixels within ``radius_px``.
     """
@@ -286,6 +287,14 @@ def mixture_fraction_map(filtered: np.ndarray, labels: np.ndarray,
     band = (cv2.dilate(m8, k).astype(bool) & ~cv2.erode(m8, k).astype(bool)) & scored
     unm = scored & ~mixed & ~band
     L_u = _box_mean(U, unm, radius_px)
+    # an unmixed-labelled pixel is compared with its own soot class (dense or sparse), so that
+    # the soot pattern of the unmixed zone does not read as mixing
+    for code in (SPARSE, DENSE):
+        own = labels == code
+        if own.any():
+            L_c = _box_mean(U, own & ~band, radius_px)
+            use = own & np.isfinite(L_c)
+            L_u[use] = L_c[use]
     if background is not None:
         L_m = np.asarray(background, dtype=np.float64)
     else:
