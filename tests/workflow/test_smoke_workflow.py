@@ -50,11 +50,9 @@ def _digests(results):
 
 
 @pytest.fixture(scope="module")
-def smoke(tmp_path_factory):
-    work = tmp_path_factory.mktemp("smoke") / "repo"
-    shutil.copytree(REPO, work, ignore=IGNORE)
-    _run(work, "--workflow-profile", "workflow/profiles/ci")
-    return work
+def smoke(smoke_run):
+    """The session's complete smoke run (tests/workflow/conftest.py)."""
+    return smoke_run
 
 
 def test_smoke_outputs_and_report(smoke):
@@ -88,12 +86,18 @@ def test_rerun_is_byte_identical(smoke):
 
 @pytest.mark.parametrize(("module", "expected"), [
     ("camless/plots/actuator.py", {"plot_actuator_h1"}),
-    ("camless/claims.py", {"claims"}),
+    # every strand's claims stage writes its artifact with camless.claims.claims_data
+    ("camless/claims.py", "claims*"),
     ("camless/actuator/claims.py", {"claims_actuator", "claims"}),
 ])
 def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected):
     assert _planned_jobs(smoke) == set(), "the smoke run should be complete"
-    assert _planned_after_edit(smoke, module) == expected
+    planned = _planned_after_edit(smoke, module)
+    if expected == "claims*":
+        assert "claims" in planned and {"claims_actuator", "claims_engine"} <= planned
+        assert all(r == "claims" or r.startswith("claims_") for r in planned), planned
+    else:
+        assert planned == expected
     assert _planned_jobs(smoke) == set()
 
 

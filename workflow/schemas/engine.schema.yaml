@@ -22,23 +22,28 @@ properties:
       p_im_Pa:
         description: intake manifold pressure [Pa], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 1000
+        maximum: 5.0e+7
       T_im_K:
         description: intake manifold temperature [K], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
       p_em_Pa:
         description: exhaust manifold pressure [Pa], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 1000
+        maximum: 5.0e+7
       T_em_K:
         description: exhaust manifold temperature [K], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
       T_wall_K:
         description: cylinder wall temperature [K], Table 2.1
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
   gas:
     type: object
     additionalProperties: false
@@ -73,6 +78,7 @@ properties:
         description: unit of p in (2.9) [Pa] (chosen, kPa)
         type: number
         exclusiveMinimum: 0
+        maximum: 1.0e+6
   flow:
     type: object
     additionalProperties: false
@@ -101,11 +107,13 @@ properties:
       p_Pa:
         description: cylinder pressure at the start [Pa] (chosen)
         type: number
-        exclusiveMinimum: 0
+        minimum: 1000
+        maximum: 5.0e+7
       T_K:
         description: cylinder temperature at the start [K] (chosen)
         type: number
-        exclusiveMinimum: 0
+        minimum: 150
+        maximum: 4000
   theta_end_cad:
     description: end of the simulated window [CAD]
     type: number
@@ -170,7 +178,7 @@ properties:
             exclusiveMinimum: 0
             maximum: 360
           diameter_mm:
-            description: valve diameter for the curtain area [mm], Table 2.1
+            description: valve diameter D of the curtain area pi D L and the port area pi D^2/4 [mm], Table 2.1
             type: number
             exclusiveMinimum: 0
             maximum: 100
@@ -230,7 +238,7 @@ properties:
       window_cad:
         description: crank-angle window [start, end] of the least-squares fit [CAD]
         type: array
-        items: {type: number}
+        items: {type: number, minimum: -720, maximum: 1440}
         minItems: 2
         maxItems: 2
       other_windows_cad:
@@ -238,7 +246,7 @@ properties:
         type: array
         items:
           type: array
-          items: {type: number}
+          items: {type: number, minimum: -720, maximum: 1440}
           minItems: 2
           maxItems: 2
         maxItems: 10
@@ -262,6 +270,7 @@ properties:
         type: array
         items: {type: number, minimum: 0, maximum: 1000}
         minItems: 2
+        maxItems: 100
         uniqueItems: true
   studies:
     type: object
@@ -288,6 +297,7 @@ properties:
                   type: array
                   items:
                     enum: [intake_1, intake_2, exhaust_1, exhaust_2]
+                  maxItems: 4
                   uniqueItems: true
                 open_shift_cad:
                   description: shift of their opening angle [CAD], positive = retard

@@ -29,7 +29,7 @@ properties:
       path:
         description: user frames, an .h5 stack or a .csv manifest (empty unless source is user)
         type: string
-        pattern: "^$|\\.(h5|csv)$"
+        pattern: "^(?![\\s\\S]*\\n)(|[^\\n]*\\.(h5|csv))$"
       window_mask:
         description: window mask image (CSV manifest only; nonzero = inside the window)
         type: string
@@ -46,6 +46,7 @@ properties:
         description: seed of the synthetic frames (structure, soot, noise)
         type: integer
         minimum: 0
+        maximum: 4294967295
       true_eta:
         description: eta of (2.24) the frames are rendered with [-]
         type: number
@@ -299,6 +300,8 @@ properties:
       A3:
         description: A_3 of (2.32) held fixed, or null to fit it (needs three temperatures)
         type: [number, "null"]
+        minimum: -100
+        maximum: 100
       T_piston_K:
         description: "assumed piston temperature [K], Table 2.1 wall 400"
         <<: *temperature
