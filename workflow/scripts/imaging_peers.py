@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 
-from camless.artifacts import Data, read_artifact, write_artifact
+from camless.artifacts import Data, atomic_open, read_artifact, write_artifact
 from camless.imaging.metrics import adjusted_rand_index, zone_partition
 from camless.imaging.params import segmentation_from_config
 from camless.imaging.peers import cv2_kmeans_labels, slic_labels
@@ -73,7 +73,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                                                if truth is not None else ""),
                      "ms_per_frame_median": f"{1e3 * np.nanmedian(sec[m]):.2f}"})
         log.info("%s", rows[-1])
-    with open(snakemake.output.csv, "w", newline="") as fh:
+    with atomic_open(snakemake.output.csv, newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
