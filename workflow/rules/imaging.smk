@@ -132,6 +132,12 @@ rule imaging_peers:
             category="Chapter 2: imaging",
             subcategory="Segmentation",
         ),
+        timing=report(
+            f"{RESULTS}/imaging/peers_timing.tsv",
+            caption="../report/imaging_peers_timing.rst",
+            category="Chapter 2: imaging",
+            subcategory="Segmentation",
+        ),
     params:
         science={"processing": IMG["processing"], "peers": IMG["peers"]},
         code=code_hash("imaging_peers.py"),

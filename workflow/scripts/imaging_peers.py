@@ -1,5 +1,6 @@
 """Segmentation accuracy (adjusted Rand index against the truth) and time per frame: the
-thesis's cost (2.30) beside cv2.kmeans and scikit-image SLIC -> results/imaging/peers.h5, .csv."""
+thesis's cost (2.30) beside cv2.kmeans and scikit-image SLIC -> results/imaging/peers.h5, .csv
+(accuracy, deterministic) and peers_timing.tsv (wall times of this run, machine-dependent)."""
 
 import csv
 import time
@@ -62,28 +63,32 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                 ari[m][i] = adjusted_rand_index(zone_partition(t), zone_partition(lab[m][scored]))
                 ari3[m][i] = adjusted_rand_index(t, lab[m][scored])
     late = theta >= SCORED_FROM_CAD
-    rows = []
+    rows, times = [], []
     for m in METHODS:
         a = ari[m][late]
-        rows.append({"method": m,
-                     "frames": int(np.isfinite(sec[m]).sum()),
+        n_run = int(np.isfinite(sec[m]).sum())
+        rows.append({"method": m, "frames": n_run,
                      "ari_zone_mean_50_70": f"{np.nanmean(a):.4f}" if truth is not None else "",
                      "ari_zone_min_50_70": f"{np.nanmin(a):.4f}" if truth is not None else "",
                      "ari_3class_mean_50_70": (f"{np.nanmean(ari3[m][late]):.4f}"
-                                               if truth is not None else ""),
-                     "ms_per_frame_median": f"{1e3 * np.nanmedian(sec[m]):.2f}"})
-        log.info("%s", rows[-1])
-    with atomic_open(snakemake.output.csv, newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+                                               if truth is not None else "")})
+        times.append({"method": m, "frames": n_run,
+                      "ms_per_frame_median": f"{1e3 * np.nanmedian(sec[m]):.2f}",
+                      "ms_per_frame_min": f"{1e3 * np.nanmin(sec[m]):.2f}"})
+        log.info("%s; %s", rows[-1], times[-1])
+    # accuracy: deterministic artifact; wall times: a measurement of this machine and run
+    for path, table in ((snakemake.output.csv, rows), (snakemake.output.timing, times)):
+        with atomic_open(path, newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(table[0]), delimiter="," if path.endswith(
+                ".csv") else "\t")
+            w.writeheader()
+            w.writerows(table)
     data = {"methods": Data(list(METHODS), "", "segmentation methods"),
             "crank_angle_cad": Data(theta, "CAD", "crank angle of each frame")}
     for m in METHODS:
         data |= {f"{m}/ari_zone": Data(ari[m], "1", "ARI, mixed vs unmixed (nan: no truth)"),
                  f"{m}/ari_3class": Data(ari3[m], "1", "ARI, mixed / sparse / dense"),
-                 f"{m}/seconds": Data(sec[m], "s", "wall time per frame incl. median filter (nan: "
-                                     "not run)")}
+                 f"{m}/timed": Data(np.isfinite(sec[m]), "", "frames this method ran on")}
     science["frames_params_sha256"] = fr.attrs["params_sha256"]
     write_artifact(snakemake.output.h5, stage=snakemake.rule, params=science,
                    code_sha256=snakemake.params.code, data=data)

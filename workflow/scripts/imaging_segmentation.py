@@ -41,7 +41,6 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         "mixed_excess": Data(seg.mixed_excess, "1", "mean (U - B)/U over the mixed cluster, B "
                              "the gas-free map: what is not background (nan without a map)"),
         "crank_angle_cad": Data(fr["crank_angle_cad"], "CAD", "crank angle of each frame"),
-        "seconds_per_frame": Data(dt / seg.mixed.size, "s", "wall time per frame (this run)"),
     }
     data |= {f"area_variants/{k}": Data(v, "1", "partial-pixel area, other band/radius")
              for k, v in seg.area_variants.items()}
