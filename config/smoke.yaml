@@ -21,3 +21,7 @@ imaging:
     n_background_cycles: 1
   peers:
     slic_cycles: 1
+identification:
+  # Sizes only: 25 tones per amplitude (every 4th held out: 19 fitting frequencies).
+  experiment:
+    n_frequencies: 25
