@@ -19,6 +19,14 @@ ENG_LIFTS_MM, ENG_RAMPS_CAD = sensitivity_axes(ENG["sensitivity"])
 ENG_LIFT_BATCHES = list(range(len(ENG_LIFTS_MM)))
 
 
+# The eta calibration is an input of the studies when they take eta from imaging.
+ENG_ETA_INPUT = (
+    {"eta_calibration": f"{RESULTS}/imaging/eta_calibration.h5"}
+    if ENG["twozone"]["eta_source"] == "imaging"
+    else {}
+)
+
+
 wildcard_constraints:
     study="|".join(ENG_STUDIES),
     batch=r"\d+",
@@ -145,6 +153,7 @@ rule engine_study:
     message:
         "Engine: valve-timing study {wildcards.study} (sec. 2.4)"
     input:
+        **ENG_ETA_INPUT,
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:
@@ -199,6 +208,7 @@ rule engine_sensitivity:
     message:
         "Engine: lift-profile sensitivity, batch {wildcards.batch} (one maximum lift, all ramps)"
     input:
+        **ENG_ETA_INPUT,
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:
@@ -219,11 +229,12 @@ rule engine_sensitivity:
 
 
 rule engine_sensitivity_table:
-    """Does each sec. 2.4 conclusion hold on every lift profile, and does the port limit flip it?"""
+    """Verdicts of the sec. 2.4 conclusions and the onset per lift profile, port limit on and off."""
     message:
         "Engine: sensitivity table of the sec. 2.4 conclusions over the lift profile"
     input:
         batches=expand(f"{RESULTS}/engine/sensitivity/lift_{{batch}}.h5", batch=ENG_LIFT_BATCHES),
+        thesis_claims="data/engine/thesis_claims.csv",
     output:
         h5=f"{RESULTS}/engine/sensitivity.h5",
         csv=report(

@@ -5,7 +5,7 @@ description: >
   allowed, so that a typo stops the run before any job.
 type: object
 additionalProperties: false
-required: [actuator, engine, volterra, identification, control]
+required: [actuator, engine, volterra, identification, imaging, control]
 properties:
   actuator:
     $ref: actuator.schema.yaml
@@ -13,6 +13,8 @@ properties:
     $ref: engine.schema.yaml
   volterra:
     $ref: volterra.schema.yaml
+  imaging:
+    $ref: imaging.schema.yaml
   identification:
     $ref: identification.schema.yaml
   control:
