@@ -157,13 +157,14 @@ volterra:
   # Sharpness k of the tanh switch in the smooth orifice (3.30) [1/m].  Not given in the thesis.
   # Chosen: 1000 1/m.  tanh's Taylor series converges only for k |x_s| < pi/2, and the spool
   # swings ~0.71 mm at A = 1.25 mm near resonance, so k must stay below ~2200 1/m; k >= 3000
-  # makes the order-4 series diverge (DESIGN.md).  Within that bound a larger k is closer to
+  # makes the order-4 series diverge (docs/design.md).  Within that bound a larger k is closer to
   # the original orifice (3.26); measured at 1.25 mm, N = 4: median model-vs-(tanh-)simulation
   # error of Y1 2e-5 (k=300), 4e-4 (1000), 3e-3 (2000); of Y3 1e-2, 1e-1, 4e-1.  1000 is the
   # largest value that keeps every harmonic up to 4 within ~12 % (median).
   k_tanh_per_m: 1000.0
   # Truncation order N of (3.37) and of the Volterra series; the thesis computes "up to the
-  # fourth order" (sec. 3.3.2) and Fig. 3.6 shows harmonics 0..4.
+  # fourth order" (sec. 3.3.2) and Fig. 3.6 shows harmonics 0..4.  The GFRFs of Fig. 3.5 use
+  # it; the spectra start at it and go up to spectra.max_order per tone.
   order: 4
   gfrf:
     # Figs. 3.5b/c: H2 and an H3 slice on [-100, 100] Hz per axis (1 Hz spacing).
@@ -184,10 +185,21 @@ volterra:
     n_frequencies: 100
     amplitudes_mm: [0.50, 1.25, 1.75]
     report_amplitude_mm: 1.25
-    # Chosen: a tone is summed only if orders N+1 and N+2 are at most half the size of orders
-    # N-1 and N (then the neglected tail is about as large as the last order kept).  At
-    # 1.25 mm the largest ratio is 0.42 (near 30 Hz); at 0.50 mm 0.07.
-    max_tail_ratio: 0.5
+    # Truncation order per tone (issue 12 item 2): the spectra are summed to the smallest N in
+    # order..max_order at which the a-posteriori error estimate of every harmonic 0..order is
+    # within target_relative_error (docs/artifacts.md); a harmonic no N brings there is drawn
+    # hollow with its estimate.  Chosen: max_order 16 because at 1.25 mm the slowest harmonic
+    # (Y4 at 27-31 Hz, same-parity terms shrinking by ~0.6 per two orders) needs N ~ 16 to be
+    # within 5 % of the smooth-orifice simulation; the Taylor expansion goes to max_order + 4
+    # for the estimate.  Target 5 %: the issue's.
+    max_order: 16
+    target_relative_error: 0.05
+    # Chosen: the order-N sum is reported only if the tail ratio (docs/artifacts.md: each order's
+    # root-sum-square over its harmonics against the one two below) stays below 0.7 at every
+    # n = order..N: the orders up to N + 2 are seen to shrink.  At 1.25 mm the largest ratio at
+    # the orders used is 0.61 (29-31 Hz), a series that converges geometrically and whose
+    # estimate bounds the simulated error; 0.7 keeps the estimate's factor 1/(1 - ratio) <= 3.3.
+    max_tail_ratio: 0.7
   sweep:
     # Simulated orifices: the smooth (3.30) plant the series expands (convergence evidence)
     # and the original (3.26) the thesis simulated (Figs. 3.1, 3.6).

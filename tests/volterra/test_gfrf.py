@@ -82,3 +82,19 @@ def test_h2_is_3_22_for_a_quadratic_system(poly4):
     rhs = A2 @ (np.kron(X[0], X[1]) + np.kron(X[1], X[0]))
     H2 = C @ np.linalg.solve((s1 + s2) * np.eye(5) - A1, rhs) / 2
     assert gfrf(poly4, [17.0, -23.0]) == pytest.approx(H2, rel=1e-13)
+
+
+def test_h2_antidiagonal_follows_omega_squared_h1_squared(poly4):
+    """Why |H2| peaks near 29-30 Hz and not at |H1|'s 25 Hz (Fig. 3.5b): on the anti-diagonal
+    the orifice rectifies the spool motion into a DC flow and the spool follows the piston
+    velocity, so |H2(f, -f)| ~ const * w^2 |H1(f)|^2.  The ratio is constant to 2 % over
+    1-100 Hz, so the anti-diagonal peak is that of w^2 |H1|^2 (the loop's natural frequency),
+    while |H1| peaks at its damped resonance."""
+    f = np.arange(1.0, 100.5, 0.5)
+    h1 = gfrf(poly4, f[:, None])
+    h2 = gfrf(poly4, np.stack([f, -f], axis=-1))
+    ratio = np.abs(h2) / ((2 * np.pi * f) ** 2 * np.abs(h1) ** 2)
+    assert ratio.max() / ratio.min() < 1.02, (ratio.min(), ratio.max())
+    peak_h2 = f[np.argmax(np.abs(h2))]
+    assert peak_h2 == f[np.argmax((2 * np.pi * f) ** 2 * np.abs(h1) ** 2)] == 29.5
+    assert abs(f[np.argmax(np.abs(h1))] - 25.0) <= 0.5

@@ -8,6 +8,8 @@ import pytest
 
 from camless.actuator.linear import linearize
 from camless.volterra.taylor import (
+    DENSE_MAX_ORDER,
+    MAX_ORDER,
     Scaling,
     binomial_sqrt_coefficients,
     flow_coefficients,
@@ -105,7 +107,7 @@ def test_kronecker_power_matches_numpy_kron():
 def test_unsupported_requests_raise(actuator):
     with pytest.raises(ValueError, match="no Taylor series"):
         polynomial_system(actuator.with_orifice("sharp"))
-    for bad in (0, 9, 2.5):
+    for bad in (0, 25, 2.5):
         with pytest.raises(ValueError, match="truncation order"):
             polynomial_system(actuator, order=bad)
 
@@ -118,3 +120,29 @@ def test_reduced_kronecker_form_is_exact(poly4):
     for k, (Ak, Ar) in enumerate(zip(poly4.A[1:], poly4.reduced_A, strict=True), start=2):
         np.testing.assert_allclose(kronecker_power(za, k) @ Ar.T, kronecker_power(z, k) @ Ak.T,
                                    rtol=1e-13, atol=1e-13 * np.abs(Ak).max())
+
+
+def test_dense_kronecker_matrices_are_formed_from_the_monomials_only_up_to_order_8(actuator):
+    """High orders are kept as monomials over (p_c, x_s); the Kronecker matrices of (3.37) are
+    formed on request up to DENSE_MAX_ORDER and evaluate the same field."""
+    poly = polynomial_system(actuator, order=DENSE_MAX_ORDER)
+    z = np.random.default_rng(5).normal(size=(4, poly.n)) * 0.3
+    dense = sum(kronecker_power(z, k) @ Ak.T for k, Ak in enumerate(poly.A, start=1))
+    np.testing.assert_allclose(dense, poly.vector_field(z, 0.0), rtol=1e-12, atol=1e-12)
+    high = polynomial_system(actuator, order=MAX_ORDER)
+    assert high.order == MAX_ORDER and len(high.monomials[-1][0]) == MAX_ORDER + 1
+    with pytest.raises(ValueError, match="use .monomials"):
+        high.reduced_A  # noqa: B018
+
+
+def test_high_order_field_converges_inside_the_radius(actuator):
+    """The order-N field approaches the exact one as N grows, at a point inside the polydisc of
+    convergence (k |x_s| = 0.6 rad, |p_c| half its radius)."""
+    sc = Scaling()
+    s = np.asarray(sc.state)
+    x = np.array([1e-4, 0.01, 0.5 * min(actuator.eq.p_seq, actuator.eq.p_req),
+                  0.6 / actuator.k_tanh, 0.0])
+    exact = actuator.vector_field(x, 0.0) / s
+    poly = polynomial_system(actuator, order=20)
+    err = [abs(poly.truncated(N).vector_field(x / s, 0.0)[2] - exact[2]) for N in (4, 8, 12, 20)]
+    assert err[0] > err[1] > err[2] > err[3] and err[3] < 1e-4 * abs(exact[2]), err

@@ -18,8 +18,13 @@ def test_every_figure_builds_from_arrays(actuator):
     figs = [
         plots.fig_3_1_output_dft(f, Y[1], valid[1], 1.25e-3),
         plots.fig_3_5_gfrfs(f, Y[0, :, 1], g, g, h, h, 25.0),
-        plots.fig_3_6_spectra(f, Y[1, :, :5], valid[1], Y[1], valid[1], 1.25e-3, Y[0], "alt"),
-        plots.fig_3_7_fundamental(f, amps, Y, valid, Y, valid),
+        plots.fig_3_6_spectra(f, Y[1, :, :5], valid[2], Y[1], valid[1], 1.25e-3,
+                              error_estimate=np.abs(Y[0, :, :5]) * 0.1,
+                              meets_target=np.abs(Y[0, :, :5]) > 0.5, order=np.full(10, 6),
+                              Y_sim_alt=Y[0], alt_label="alt", target=0.05),
+        plots.fig_3_7_fundamental(f, amps, Y, valid, Y, valid, np.abs(Y) * 0.05),
+        plots.fig_order_errors(np.arange(1, 7), np.arange(5), rng.uniform(size=(6, 5)),
+                               rng.uniform(size=(6, 5)), np.full((6, 5), 3), 1.25e-3, 0.05),
     ]
     xs = np.linspace(-1e-3, 1e-3, 21)
     pc = np.linspace(0.2e6, 3.4e6, 15)

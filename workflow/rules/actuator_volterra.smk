@@ -2,6 +2,7 @@
 # -> GFRFs (3.44)-(3.47) -> harmonic spectra (3.10)-(3.11), checked against a steady-state sine
 # sweep of the nonlinear model (3.31)-(3.33) -> Figs. 3.1, 3.5-3.8, error table, claims.
 # Operating point and Table 3.1 come from the `actuator:` section, settings from `volterra:`.
+# Every artifact, log and benchmark of the strand is under results/volterra/ (one name per strand).
 
 from camless.volterra.checks import amplitude_label
 
@@ -22,16 +23,17 @@ wildcard_constraints:
     amp=r"\d+\.\d\d",
 
 
-VOL_SWEEP = f"{RESULTS}/actuator/sweep/{{orifice}}_A{{amp}}mm.h5"
+VOL_SWEEP = f"{RESULTS}/volterra/sweep/{{orifice}}_A{{amp}}mm.h5"
 
 
 rule volterra_gfrf:
+    """Taylor coefficients A_k (3.37) of the smooth actuator and its GFRFs H1, H2, H3 slice (3.44)-(3.47), checked against the literal Carleman formula"""
     message:
         "Volterra: Taylor coefficients (3.37) and GFRFs H1, H2, H3 (3.44)-(3.47), N = {VOL[order]}"
     input:
         table=ACT["table"],
     output:
-        f"{RESULTS}/actuator/volterra_gfrf.h5",
+        f"{RESULTS}/volterra/volterra_gfrf.h5",
     params:
         science={
             "inner_loop": ACT["inner_loop"],
@@ -39,9 +41,9 @@ rule volterra_gfrf:
         },
         code=code_hash("volterra_gfrf.py"),
     log:
-        log_path("actuator", "volterra_gfrf"),
+        log_path("volterra", "volterra_gfrf"),
     benchmark:
-        bench_path("actuator", "volterra_gfrf")
+        bench_path("volterra", "volterra_gfrf")
     conda:
         "../envs/camless.yaml"
     script:
@@ -49,12 +51,13 @@ rule volterra_gfrf:
 
 
 rule volterra_spectra:
+    """Harmonic output spectra (3.10)-(3.11) of single tones, each summed to the smallest order whose a-posteriori error estimate meets the target; non-convergent tones withheld"""
     message:
         "Volterra: harmonic output spectra (3.10)-(3.11) for A = {VOL[spectra][amplitudes_mm]} mm"
     input:
         table=ACT["table"],
     output:
-        f"{RESULTS}/actuator/volterra_spectra.h5",
+        f"{RESULTS}/volterra/volterra_spectra.h5",
     params:
         science={
             "inner_loop": ACT["inner_loop"],
@@ -62,9 +65,9 @@ rule volterra_spectra:
         },
         code=code_hash("volterra_spectra.py"),
     log:
-        log_path("actuator", "volterra_spectra"),
+        log_path("volterra", "volterra_spectra"),
     benchmark:
-        bench_path("actuator", "volterra_spectra")
+        bench_path("volterra", "volterra_spectra")
     conda:
         "../envs/camless.yaml"
     script:
@@ -72,6 +75,7 @@ rule volterra_spectra:
 
 
 rule volterra_sweep:
+    """Steady-state sine sweep of the nonlinear actuator (3.31)-(3.33), one orifice and amplitude: DFT harmonics, invalid tones coded"""
     message:
         "Volterra: steady-state sine sweep, {wildcards.orifice} orifice, A = {wildcards.amp} mm"
     input:
@@ -87,9 +91,9 @@ rule volterra_sweep:
         },
         code=code_hash("volterra_sweep.py"),
     log:
-        log_path("actuator", "volterra_sweep_{orifice}_A{amp}mm"),
+        log_path("volterra", "volterra_sweep_{orifice}_A{amp}mm"),
     benchmark:
-        bench_path("actuator", "volterra_sweep_{orifice}_A{amp}mm")
+        bench_path("volterra", "volterra_sweep_{orifice}_A{amp}mm")
     threads: 2
     conda:
         "../envs/camless.yaml"
@@ -98,27 +102,29 @@ rule volterra_sweep:
 
 
 rule volterra_errors:
+    """Model-vs-simulation error of every harmonic per truncation order N = 1..max_order at the report amplitude, and how the error estimate bounds the simulated error (Fig. 3.6)"""
     message:
         "Volterra: model-vs-simulation error per harmonic and order at A = {VOL_REPORT_AMP} mm"
     input:
         spectra=rules.volterra_spectra.output[0],
         sweeps=[VOL_SWEEP.format(orifice=o, amp=VOL_REPORT_AMP) for o in VOL_ORIFICES],
+        smooth_sweeps=[VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS],
     output:
-        h5=f"{RESULTS}/actuator/volterra_errors.h5",
+        h5=f"{RESULTS}/volterra/volterra_errors.h5",
         csv=report(
-            f"{RESULTS}/actuator/volterra_errors.csv",
+            f"{RESULTS}/volterra/volterra_errors.csv",
             caption="../report/volterra_errors.rst",
             category="Chapter 3: actuator",
             subcategory="Analytic spectra",
         ),
     params:
         science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
-                 "orifices": VOL_ORIFICES},
+                 "orifices": VOL_ORIFICES, "smooth_orifice": VOL_SIM},
         code=code_hash("volterra_errors.py"),
     log:
-        log_path("actuator", "volterra_errors"),
+        log_path("volterra", "volterra_errors"),
     benchmark:
-        bench_path("actuator", "volterra_errors")
+        bench_path("volterra", "volterra_errors")
     conda:
         "../envs/camless.yaml"
     script:
@@ -126,14 +132,15 @@ rule volterra_errors:
 
 
 rule volterra_convergence:
+    """Truncation error against input amplitude at small amplitudes beside the power (3.10) predicts"""
     message:
         "Volterra: truncation error against amplitude at A = {VOL[convergence][amplitudes_mm]} mm"
     input:
         table=ACT["table"],
     output:
-        h5=f"{RESULTS}/actuator/volterra_convergence.h5",
+        h5=f"{RESULTS}/volterra/volterra_convergence.h5",
         csv=report(
-            f"{RESULTS}/actuator/volterra_convergence.csv",
+            f"{RESULTS}/volterra/volterra_convergence.csv",
             caption="../report/volterra_convergence.rst",
             category="Chapter 3: actuator",
             subcategory="Analytic spectra",
@@ -145,14 +152,36 @@ rule volterra_convergence:
         },
         code=code_hash("volterra_convergence.py"),
     log:
-        log_path("actuator", "volterra_convergence"),
+        log_path("volterra", "volterra_convergence"),
     benchmark:
-        bench_path("actuator", "volterra_convergence")
+        bench_path("volterra", "volterra_convergence")
     threads: 2
     conda:
         "../envs/camless.yaml"
     script:
         "../scripts/volterra_convergence.py"
+
+
+rule volterra_orifice:
+    """Orifice flow of (3.30) and (3.26) over spool position and cylinder pressure, and the simulated working ranges per amplitude (Fig. 3.8 data)"""
+    message:
+        "Volterra: orifice flow (3.26)/(3.30) over spool position and pressure, working ranges"
+    input:
+        table=ACT["table"],
+        sweeps=[VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS],
+    output:
+        f"{RESULTS}/volterra/orifice_map.h5",
+    params:
+        science={"inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]},
+        code=code_hash("volterra_orifice.py"),
+    log:
+        log_path("volterra", "volterra_orifice"),
+    benchmark:
+        bench_path("volterra", "volterra_orifice")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/volterra_orifice.py"
 
 
 _VOL_FIG_INPUTS = {
@@ -165,18 +194,19 @@ _VOL_FIG_INPUTS = {
                if "sharp" in VOL_ORIFICES and VOL_SIM != "sharp" else {})},
     "3.7": {"spectra": rules.volterra_spectra.output[0],
             "sweeps": [VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS]},
-    "3.8": {"table": ACT["table"],
-            "sweeps": [VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS]},
+    "3.8": {"orifice": rules.volterra_orifice.output[0]},
+    "orders": {"errors": rules.volterra_errors.output.h5},
 }
 _VOL_FIG_NAMES = {"3.1": "fig_3_1_output_dft", "3.5": "fig_3_5_gfrfs",
                   "3.6": "fig_3_6_spectra", "3.7": "fig_3_7_fundamental",
-                  "3.8": "fig_3_8_orifice"}
+                  "3.8": "fig_3_8_orifice", "orders": "volterra_order_errors"}
 _VOL_FIG_SUB = {"3.1": "Analytic spectra", "3.5": "Analytic GFRFs", "3.6": "Analytic spectra",
-                "3.7": "Analytic spectra", "3.8": "Orifice"}
+                "3.7": "Analytic spectra", "3.8": "Orifice", "orders": "Analytic spectra"}
 
 for _fig, _name in _VOL_FIG_NAMES.items():
 
     rule:
+        """Volterra figure (thesis Figs. 3.1, 3.5-3.8; order errors) drawn from the artifacts"""
         name:
             f"plot_volterra_{_fig.replace('.', '_')}"
         message:
@@ -185,20 +215,20 @@ for _fig, _name in _VOL_FIG_NAMES.items():
             **_VOL_FIG_INPUTS[_fig],
         output:
             report(
-                f"{RESULTS}/actuator/{_name}.png",
-                caption=f"../report/fig_{_fig.replace('.', '_')}.rst",
+                f"{RESULTS}/volterra/{_name}.png",
+                caption=(f"../report/fig_{_fig.replace('.', '_')}.rst" if _fig[0].isdigit()
+                         else f"../report/{_name}.rst"),
                 category="Chapter 3: actuator",
                 subcategory=_VOL_FIG_SUB[_fig],
             ),
         params:
             figure=_fig,
-            science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
-                     "inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]},
+            science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]},
             code=code_hash("plot_volterra.py"),
         log:
-            log_path("actuator", f"plot_volterra_{_fig.replace('.', '_')}"),
+            log_path("volterra", f"plot_volterra_{_fig.replace('.', '_')}"),
         benchmark:
-            bench_path("actuator", f"plot_volterra_{_fig.replace('.', '_')}")
+            bench_path("volterra", f"plot_volterra_{_fig.replace('.', '_')}")
         conda:
             "../envs/camless.yaml"
         script:
@@ -206,6 +236,7 @@ for _fig, _name in _VOL_FIG_NAMES.items():
 
 
 rule claims_volterra:
+    """Thesis claims of sec. 3.3.2 computed from the Volterra artifacts"""
     message:
         "Volterra: thesis claims of sec. 3.3.2 from the artifacts"
     input:
@@ -228,7 +259,11 @@ rule claims_volterra:
         "../scripts/claims_volterra.py"
 
 
-ALL_TARGETS.extend(f"{RESULTS}/actuator/{n}.png" for n in _VOL_FIG_NAMES.values())
+ALL_TARGETS.extend(f"{RESULTS}/volterra/{n}.png" for n in _VOL_FIG_NAMES.values())
 ALL_TARGETS.extend(rules.volterra_convergence.output)
 ALL_TARGETS.extend(rules.volterra_errors.output)
+ALL_TARGETS.extend([rules.volterra_gfrf.output[0], rules.volterra_spectra.output[0],
+                    rules.volterra_orifice.output[0]])
+ALL_TARGETS.extend(sorted({VOL_SWEEP.format(orifice=VOL_SIM, amp=a) for a in VOL_AMPS}
+                          | {VOL_SWEEP.format(orifice=o, amp=VOL_REPORT_AMP) for o in VOL_ORIFICES}))
 CLAIM_STRANDS.append("volterra")

@@ -13,7 +13,7 @@ properties:
     exclusiveMinimum: 0
     maximum: 1000000
   order:
-    description: truncation order N of the Taylor series (3.37) and of the Volterra series; at most 6 because the spectra stage also expands to N + 2 for its tail check and the Kronecker matrices A_k (5 x 5^k) are capped at k = 8
+    description: truncation order N of the GFRFs (Fig. 3.5) and the smallest order of the spectra (harmonics 0..N); at most 6 because the GFRF stage writes the dense Kronecker matrices A_k (5 x 5^k) and the convergence stage expands to N + 2
     type: integer
     minimum: 1
     maximum: 6
@@ -46,7 +46,7 @@ properties:
     type: object
     additionalProperties: false
     required: [f_min_Hz, f_max_Hz, n_frequencies, amplitudes_mm, report_amplitude_mm,
-               max_tail_ratio]
+               max_order, target_relative_error, max_tail_ratio]
     properties:
       f_min_Hz:
         description: lowest input frequency of the single tones [Hz]
@@ -77,8 +77,18 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 10
+      max_order:
+        description: largest truncation order N of the spectra, chosen per tone by the error estimate (the Taylor expansion goes to max_order + 4, at most 24)
+        type: integer
+        minimum: 1
+        maximum: 20
+      target_relative_error:
+        description: relative error target of each harmonic's a-posteriori truncation-error estimate [-]
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
       max_tail_ratio:
-        description: largest accepted size of orders N+1, N+2 relative to orders N-1, N of a tone's spectrum [-]
+        description: largest accepted tail ratio max(||Y_N+1|| / ||Y_N-1||, ||Y_N+2|| / ||Y_N||) (root-sum-square over each order's harmonics) at every order used [-]
         type: number
         exclusiveMinimum: 0
         exclusiveMaximum: 1

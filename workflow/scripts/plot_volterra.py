@@ -1,16 +1,17 @@
-"""Figures 3.1, 3.5, 3.6, 3.7, 3.8 of the analytic Volterra model (one rule per figure).
+"""Figures 3.1, 3.5, 3.6, 3.7, 3.8 and the order-error figure of the Volterra strand.
 
-``snakemake.params.figure`` names the figure; all data come from the artifacts (and, for
-Fig. 3.8, the orifice law evaluated by the library).
+One rule per figure (``snakemake.params.figure``).  Plot-script convention of the strand: read
+the artifacts, pass their arrays to one ``camless.plots.volterra`` function, save; no
+computing here (Fig. 3.8's data come from the ``volterra_orifice`` stage).
 """
 
 import numpy as np
 
-from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import read_artifact
 from camless.plots import save_figure
 from camless.plots import volterra as plots
 from camless.runlog import stage_log
+from camless.volterra.gfrf import antidiagonal
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     which = snakemake.params.figure
@@ -22,7 +23,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         arts = [read_artifact(p, stage="volterra_sweep", require=["f", "Y", "valid", "amplitude"])
                 for p in paths]
         return (np.array([float(a["amplitude"]) for a in arts]), np.stack([a["Y"] for a in arts]),
-                np.stack([a["valid"] for a in arts]), arts)
+                np.stack([a["valid"] for a in arts]))
 
     if which == "3.1":
         art = read_artifact(inp.sweep, stage="volterra_sweep", require=["f", "Y", "valid"])
@@ -30,47 +31,45 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     elif which == "3.5":
         g = read_artifact(inp.gfrf, stage="volterra_gfrf",
                           require=["f", "H1", "grid_f", "H2", "H3_slice"])
+        fa, ma = antidiagonal(g["grid_f"], g["H2"])
         fig = plots.fig_3_5_gfrfs(g["f"], g["H1"], g["grid_f"], g["grid_f"], g["H2"],
-                                  g["H3_slice"], float(g.attrs["h3_f3_Hz"]))
+                                  g["H3_slice"], float(g.attrs["h3_f3_Hz"]),
+                                  antidiagonal=(fa, ma / ma.max()))
     elif which in ("3.6", "3.7"):
         spec = read_artifact(inp.spectra, stage="volterra_spectra",
-                             require=["f", "amplitude", "Y", "reported"])
-        amps, Ys, valid, arts = sweeps(inp.sweeps)
+                             require=["f", "amplitude", "Y", "reported", "error_estimate",
+                                      "meets_target", "order"])
+        amps, Ys, valid = sweeps(inp.sweeps)
         if which == "3.6":
             k = int(np.argmin(np.abs(spec["amplitude"] - rep)))
             j = int(np.argmin(np.abs(amps - rep)))
             alt = None
             if "sharp" in inp.keys():
                 alt = read_artifact(inp.sharp, stage="volterra_sweep", require=["Y"])["Y"]
-            fig = plots.fig_3_6_spectra(spec["f"], spec["Y"][k], spec["reported"][k], Ys[j],
-                                        valid[j], rep, Y_sim_alt=alt,
-                                        alt_label="simulation, orifice (3.26)")
+            fig = plots.fig_3_6_spectra(
+                spec["f"], spec["Y"][k], spec["reported"][k], Ys[j], valid[j], rep,
+                error_estimate=spec["error_estimate"][k], meets_target=spec["meets_target"][k],
+                order=spec["order"][k], Y_sim_alt=alt,
+                alt_label="simulation, original orifice (3.26), as the thesis",
+                target=float(spec.attrs["target_relative_error"]))
         else:
             fig = plots.fig_3_7_fundamental(spec["f"], spec["amplitude"], Ys, valid, spec["Y"],
-                                            spec["reported"])
+                                            spec["reported"], spec["error_estimate"])
     elif which == "3.8":
-        loop = science["inner_loop"]
-        model = NonlinearActuator.from_table(inp.table, loop["k_st_A_per_m"], loop["x_peq_mm"],
-                                             science["k_tanh_per_m"])
-        eq = model.eq
-        xs = np.linspace(-1.5e-3, 1.5e-3, 241)
-        pc = np.linspace(model.params.p_r, model.params.p_s, 201)[1:-1]
-        X, P = np.meshgrid(xs, pc - eq.p_ceq, indexing="ij")
-        q_tanh = model.flow(X, P)
-        q_sharp = model.with_orifice("sharp").flow(X, P)
-        amps, Ys, valid, arts = sweeps(inp.sweeps)
-        ranges = []
-        for A, a in zip(amps, arts, strict=True):
-            ok = a["valid"]
-            if not ok.any():
-                continue
-            lo, hi = a["state_min"][ok], a["state_max"][ok]
-            ranges.append((f"A = {A * 1e3:.2f} mm (valid tones)", lo[:, 3].min(), hi[:, 3].max(),
-                           eq.p_ceq + lo[:, 2].min(), eq.p_ceq + hi[:, 2].max()))
-            log.info("working range at A = %.2f mm: x_s %.3f..%.3f mm, p_c %.3f..%.3f MPa",
-                     A * 1e3, ranges[-1][1] * 1e3, ranges[-1][2] * 1e3, ranges[-1][3] / 1e6,
-                     ranges[-1][4] / 1e6)
-        fig = plots.fig_3_8_orifice(xs, pc, q_tanh, q_sharp, eq.p_ceq, ranges)
+        o = read_artifact(inp.orifice, stage="volterra_orifice",
+                          require=["x_s", "p_c", "q_tanh", "q_sharp", "range_amplitude",
+                                   "ranges"])
+        ranges = [(f"A = {A * 1e3:.2f} mm (valid tones)", *r)
+                  for A, r in zip(o["range_amplitude"], o["ranges"], strict=True)]
+        fig = plots.fig_3_8_orifice(o["x_s"], o["p_c"], o["q_tanh"], o["q_sharp"],
+                                    float(o.attrs["p_ceq_Pa"]), ranges)
+    elif which == "orders":
+        e = read_artifact(inp.errors, stage="volterra_errors", require=["orders", "harmonics"])
+        o = e.attrs["sim_orifice"]
+        fig = plots.fig_order_errors(e["orders"], e["harmonics"], e[f"{o}/relative_median"],
+                                     e[f"{o}/relative_max"], e[f"{o}/n_frequencies"],
+                                     float(e.attrs["amplitude_mm"]) * 1e-3,
+                                     float(e.attrs["target_relative_error"]))
     else:
         raise ValueError(f"unknown figure {which!r}")
     save_figure(fig, snakemake.output[0])

@@ -5,20 +5,20 @@ import csv
 
 import numpy as np
 
-from camless.actuator.nonlinear import NonlinearActuator
 from camless.actuator.simulate import SweepSettings, sine_sweep
 from camless.artifacts import Data, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.compare import amplitude_convergence
+from camless.volterra.plant import actuator_from_config
 from camless.volterra.spectra import harmonic_spectra
 from camless.volterra.taylor import polynomial_system
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
-    loop, vol = science["inner_loop"], science["volterra"]
+    vol = science["volterra"]
     cv = vol["convergence"]
-    model = NonlinearActuator.from_table(snakemake.input.table, loop["k_st_A_per_m"],
-                                         loop["x_peq_mm"], vol["k_tanh_per_m"], "tanh")
+    model = actuator_from_config(snakemake.input.table, science["inner_loop"],
+                                 vol["k_tanh_per_m"], "tanh")
     f = np.asarray(cv["frequencies_Hz"], dtype=float)
     amps = np.asarray(cv["amplitudes_mm"], dtype=float) * 1e-3
     N = vol["order"]

@@ -7,18 +7,18 @@ frequency tuples and H1 against the foundation's linear H1; both checks are stor
 import numpy as np
 
 from camless.actuator.linear import frequency_response, linearize
-from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.carleman import carleman
 from camless.volterra.gfrf import gfrf, gfrf_carleman
+from camless.volterra.plant import actuator_from_config
 from camless.volterra.taylor import polynomial_system
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
-    loop, vol = science["inner_loop"], science["volterra"]
-    model = NonlinearActuator.from_table(snakemake.input.table, loop["k_st_A_per_m"],
-                                         loop["x_peq_mm"], vol["k_tanh_per_m"])
+    vol = science["volterra"]
+    model = actuator_from_config(snakemake.input.table, science["inner_loop"],
+                                 vol["k_tanh_per_m"])
     N = vol["order"]
     poly = polynomial_system(model, N)
     log.info("Taylor coefficients A_1..A_%d of the scaled field; radius: x_s < %.4g mm, "

@@ -6,17 +6,18 @@ become periodic are logged and stored with their status code, never silently sim
 
 import numpy as np
 
-from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator
+from camless.actuator.nonlinear import VIOLATIONS
 from camless.actuator.simulate import SweepSettings, sine_sweep
 from camless.artifacts import Data, write_artifact
 from camless.runlog import stage_log
+from camless.volterra.plant import actuator_from_config
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
-    loop, vol = science["inner_loop"], science["volterra"]
+    vol = science["volterra"]
     orifice, amp_mm = science["orifice"], science["amplitude_mm"]
-    model = NonlinearActuator.from_table(snakemake.input.table, loop["k_st_A_per_m"],
-                                         loop["x_peq_mm"], vol["k_tanh_per_m"], orifice)
+    model = actuator_from_config(snakemake.input.table, science["inner_loop"],
+                                 vol["k_tanh_per_m"], orifice)
     sp, sw = vol["spectra"], vol["sweep"]
     f = np.linspace(sp["f_min_Hz"], sp["f_max_Hz"], sp["n_frequencies"])
     settings = SweepSettings(min_rate_hz=sw["min_rate_Hz"][orifice], n_harmonics=sw["n_harmonics"],

@@ -105,6 +105,12 @@ class InnerLoop:
     k_st: float
     x_peq: float
 
+    @classmethod
+    def from_config(cls, section) -> InnerLoop:
+        """From the config section ``actuator.inner_loop`` (``k_st_A_per_m`` [A/m],
+        ``x_peq_mm`` [mm])."""
+        return cls(k_st=float(section["k_st_A_per_m"]), x_peq=float(section["x_peq_mm"]) * 1e-3)
+
     def __post_init__(self) -> None:
         if not (math.isfinite(self.k_st) and self.k_st > 0):
             raise ValueError(f"inner-loop gain k_st must be positive, got {self.k_st!r} A/m")

@@ -24,6 +24,7 @@ def check_volterra_config(config: Mapping[str, Any], root: str | Path = ".") -> 
     - ``volterra.spectra.f_min_Hz < volterra.spectra.f_max_Hz``;
     - ``volterra.spectra.amplitudes_mm`` strictly increasing, distinct at two decimals (they
       name files), and containing ``volterra.spectra.report_amplitude_mm``;
+    - ``volterra.spectra.max_order >= volterra.order``;
     - ``volterra.gfrf.h3_f3_Hz`` inside the grid ``[-grid_f_max_Hz, grid_f_max_Hz]``;
     - the tanh series radius ``pi / (2 k)`` must exceed the DFT's reach: a warning-level
       message is not produced here; tones beyond it are flagged at run time (never summed).
@@ -44,6 +45,9 @@ def check_volterra_config(config: Mapping[str, Any], root: str | Path = ".") -> 
     if not any(math.isclose(rep, a, abs_tol=5e-3) for a in amps):
         yield (f"key 'volterra.spectra.report_amplitude_mm' ({rep}): must be one of "
                f"'volterra.spectra.amplitudes_mm' {amps}")
+    if not sp["max_order"] >= vol["order"]:
+        yield (f"key 'volterra.spectra.max_order' ({sp['max_order']}): must be at least "
+               f"'volterra.order' ({vol['order']}), the smallest order of the spectra")
     g = vol["gfrf"]
     if not abs(g["h3_f3_Hz"]) <= g["grid_f_max_Hz"]:
         yield (f"key 'volterra.gfrf.h3_f3_Hz' ({g['h3_f3_Hz']}): must lie within "

@@ -33,7 +33,7 @@ from scipy.linalg import lu_factor, lu_solve
 from camless.volterra.carleman import CarlemanSystem
 from camless.volterra.taylor import PolynomialSystem
 
-__all__ = ["gfrf", "gfrf_carleman", "state_gfrf"]
+__all__ = ["antidiagonal", "gfrf", "gfrf_carleman", "ridge_summary", "state_gfrf"]
 
 
 def _submasks(mask: int):
@@ -66,9 +66,9 @@ def state_gfrf(poly: PolynomialSystem, f_hz) -> np.ndarray:
     s = 2j * np.pi * f.reshape(-1, n)
     F = s.shape[0]
     m = poly.n
-    A1 = poly.A[0]
+    A1 = poly.A1
     act = poly.nonlinear_states  # the Kronecker terms need only these components
-    A_red = poly.reduced_A
+    A_red = poly.reduced_A if n >= 2 else ()  # formed up to taylor.DENSE_MAX_ORDER
     a = act.size
     eye = np.eye(m)
     X: dict[int, np.ndarray] = {}
@@ -159,3 +159,49 @@ def gfrf_carleman(carl: CarlemanSystem, f_hz, *, reuse_factorizations: bool = Tr
             v = solve(used, carl.D @ v)
         total += carl.C @ v
     return complex(total / math.factorial(n))
+
+
+def antidiagonal(grid_f_hz, h2) -> tuple[np.ndarray, np.ndarray]:
+    """``|H2(j w, -j w)|`` read off a square GFRF grid (both axes ``grid_f_hz``).
+
+    Parameters
+    ----------
+    grid_f_hz : ndarray, shape (G,)
+        Axis of both arguments [Hz], containing ``-f`` for each ``f >= 0`` it contains.
+    h2 : ndarray, shape (G, G)
+
+    Returns
+    -------
+    f : ndarray, shape (P,)
+        Frequencies ``f >= 0`` of the grid [Hz].
+    magnitude : ndarray, shape (P,)
+        ``|H2(j 2 pi f, -j 2 pi f)|``.
+    """
+    g = np.asarray(grid_f_hz, dtype=float)
+    i = np.flatnonzero(g >= 0)
+    j = np.array([int(np.argmin(np.abs(g + g[k]))) for k in i])
+    if not np.allclose(g[j], -g[i], atol=1e-9 * max(1.0, np.abs(g).max())):
+        raise ValueError("the grid does not contain -f for every f >= 0")
+    return g[i], np.abs(np.asarray(h2)[i, j])
+
+
+def ridge_summary(f_hz, magnitude, f_ref_hz: float, level: float = 0.9) -> dict[str, float]:
+    """Where a curve peaks, its value at ``f_ref_hz`` relative to the peak, and the contiguous
+    band around the peak where it stays above ``level`` times the peak.
+
+    Returns ``{"f_peak", "ref_fraction", "f_lo", "f_hi"}`` [Hz, 1, Hz, Hz] (grid values; the
+    reference value is the nearest grid point's).
+    """
+    f = np.asarray(f_hz, dtype=float)
+    mag = np.asarray(magnitude, dtype=float)
+    p = int(np.argmax(mag))
+    above = mag >= level * mag[p]
+    lo = p
+    while lo > 0 and above[lo - 1]:
+        lo -= 1
+    hi = p
+    while hi < f.size - 1 and above[hi + 1]:
+        hi += 1
+    r = int(np.argmin(np.abs(f - f_ref_hz)))
+    return {"f_peak": float(f[p]), "ref_fraction": float(mag[r] / mag[p]),
+            "f_lo": float(f[lo]), "f_hi": float(f[hi])}
