@@ -2,7 +2,9 @@
 
 1. Spectra Y(0)..Y(4jw) for 100 frequencies x 3 amplitudes at N = 4 (target <= 50 ms and
    >= 1000x the literal dense Carleman formula (3.47), which is timed on a few frequencies and
-   scaled by frequency count -- its GFRFs do not depend on the amplitude).
+   scaled by frequency count -- its GFRFs do not depend on the amplitude); the pipeline's
+   spectra at the orders the error estimate chooses (up to 16, orders to 20 computed; target
+   <= 0.5 s); and the tone series at N = 8 beside (3.10) with the harmonic-probing GFRFs.
 2. The 300-tone sine sweep (1..100 Hz x 0.50/1.25/1.75 mm; target <= 5 s on 2 cores and >= 20x
    scipy ``solve_ivp`` LSODA with the analytic Jacobian at equal accuracy, 1e-6 relative on Y1;
    LSODA is timed on 10 tones and scaled to 300).  Accuracy of both is measured against RK4 at
@@ -25,12 +27,13 @@ from camless.actuator.params import InnerLoop, load_table_3_1  # noqa: E402
 from camless.actuator.simulate import SweepSettings, sine_sweep, sine_tone_reference  # noqa: E402
 from camless.volterra.carleman import carleman  # noqa: E402
 from camless.volterra.gfrf import gfrf_carleman  # noqa: E402
-from camless.volterra.spectra import harmonic_spectra  # noqa: E402
+from camless.volterra.spectra import adaptive_spectra, harmonic_spectra  # noqa: E402
 from camless.volterra.taylor import polynomial_system  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 F_HZ = np.arange(1.0, 101.0)
 AMPS = np.array([0.50, 1.25, 1.75]) * 1e-3
+MAX_ORDER_SPECTRA = 16  # volterra.spectra.max_order
 
 
 def _model() -> NonlinearActuator:
@@ -56,10 +59,24 @@ def bench_spectra(model: NonlinearActuator) -> None:
           f"agree to {agree:.1e} of |Y1|)")
     report("spectra 100 f x 3 A, N = 4 (target <= 50 ms, >= 1000x)", ours,
            "Carleman", t_lit, target=f"{'OK' if ours <= 0.05 else 'OVER 50 ms'}")
-    poly6 = polynomial_system(model, 6)
-    t_tail = best_time(lambda: harmonic_spectra(poly6, F_HZ, AMPS, order=4, tail_check=True),
-                       repeat=1)
-    print(f"(with the pipeline's tail check, orders 5 and 6 added: {t_tail:.2f} s)")
+    # the pipeline's spectra: every tone to the order its error estimate chooses (4..16),
+    # the Taylor expansion and the tone series to order 20 for the estimates
+    poly20 = polynomial_system(model, MAX_ORDER_SPECTRA + 4)
+    adaptive = best_time(lambda: adaptive_spectra(
+        poly20, F_HZ, AMPS, harmonics=4, min_order=4, max_order=MAX_ORDER_SPECTRA,
+        target=0.05, max_tail_ratio=0.7), repeat=3)
+    spec = adaptive_spectra(poly20, F_HZ, AMPS, harmonics=4, min_order=4,
+                            max_order=MAX_ORDER_SPECTRA, target=0.05, max_tail_ratio=0.7)
+    used = np.unique(spec.order[spec.reported])
+    print(f"spectra 100 f x 3 A at the orders the error estimate chooses ({used.min()}..."
+          f"{used.max()}; orders computed to {MAX_ORDER_SPECTRA + 4}): {adaptive:.3f} s "
+          f"(target <= 0.5 s: {'OK' if adaptive <= 0.5 else 'OVER'})")
+    poly8 = polynomial_system(model, 8)
+    tones8 = best_time(lambda: harmonic_spectra(poly8, F_HZ, AMPS, order=8), repeat=3)
+    probing8 = best_time(lambda: harmonic_spectra(poly8, F_HZ, AMPS, order=8,
+                                                  method="probing"), repeat=1)
+    report("spectra 100 f x 3 A, N = 8: tone series vs (3.10) with probing GFRFs", tones8,
+           "probing", probing8)
 
 
 def bench_sweep(model: NonlinearActuator) -> None:
