@@ -3,6 +3,7 @@
 import numpy as np
 from matplotlib.figure import Figure
 
+from camless.plots import layout_problems
 from camless.plots import volterra as plots
 
 
@@ -32,6 +33,23 @@ def test_every_figure_builds_from_arrays(actuator):
     figs.append(plots.fig_3_8_orifice(xs, pc, actuator.flow(X, P),
                                       actuator.with_orifice("sharp").flow(X, P),
                                       actuator.eq.p_ceq,
-                                      [("A", -2e-4, 3e-4, 2.2e6, 2.9e6)]))
+                                      [("A = 1.25 mm (valid tones)", -2e-4, 3e-4, 2.2e6, 2.9e6)]))
+    figs[1] = plots.fig_3_5_gfrfs(f, Y[0, :, 1], g, g, h, h, 25.0,
+                                  antidiagonal=(f, np.linspace(0, 1, f.size)))
     for fig in figs:
         assert isinstance(fig, Figure) and fig.axes
+        assert layout_problems(fig) == []  # not blank, no text outside the canvas
+
+
+def test_withheld_tones_are_shaded_and_labelled():
+    f = np.arange(1.0, 21.0)
+    Y = np.ones((20, 5), complex)
+    valid = np.ones(20, bool)
+    valid[5:9] = False
+    fig = plots.fig_3_6_spectra(f, Y, valid, Y, np.ones(20, bool), 1.25e-3,
+                                error_estimate=np.full((20, 5), 0.01),
+                                meets_target=np.ones((20, 5), bool), order=np.full(20, 4))
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert "withheld: series cannot be summed" in labels
+    assert "estimated truncation error" in labels
+    assert layout_problems(fig) == []

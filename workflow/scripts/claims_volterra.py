@@ -6,8 +6,10 @@ from camless.artifacts import Data, read_artifact, write_artifact
 from camless.claims import claims_data
 from camless.runlog import stage_log
 from camless.volterra.claims import (
+    chosen_order_claims,
     correspondence_claims,
     fundamental_amplitude_claims,
+    h2_antidiagonal_claims,
     h2_peak_claims,
     h3_peak_claims,
     harmonic_peak_claims,
@@ -17,19 +19,28 @@ from camless.volterra.claims import (
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
     g = read_artifact(snakemake.input.gfrf, stage="volterra_gfrf",
-                      require=["f", "H1", "grid_f", "H2", "H3_slice"])
+                      require=["f", "H1", "grid_f", "H2", "H3_slice", "antidiagonal/f",
+                               "antidiagonal/H1", "antidiagonal/H2"])
     spec = read_artifact(snakemake.input.spectra, stage="volterra_spectra",
                          require=["f", "amplitude", "Y", "reported"])
     sims = [read_artifact(p, stage="volterra_sweep", require=["f", "Y", "valid", "amplitude"])
             for p in snakemake.input.sweeps]
-    errors = read_artifact(snakemake.input.errors, stage="volterra_errors", require=["orders"])
+    errors = read_artifact(snakemake.input.errors, stage="volterra_errors",
+                           require=["orders", "amplitude", "chosen/relative_error"])
     values = dict(h2_peak_claims(g["grid_f"], g["grid_f"], g["H2"]))
     values.update(h3_peak_claims(g["grid_f"], g["grid_f"], g["H3_slice"]))
-    order = int(spec.attrs["order"])
-    rel = {o: errors[f"{o}/relative_median"] for o in ("sharp", "tanh")
-           if f"{o}/relative_median" in errors.data}
-    values.update(correspondence_claims(rel, order))
+    # the spectra as Fig. 3.6 shows them: every tone at the order its error estimate chooses
+    # (one row, "order 1" of correspondence_claims)
+    rel = {o: errors[f"{o}/chosen_relative_median"][None, :] for o in ("sharp", "tanh")
+           if f"{o}/chosen_relative_median" in errors.data}
+    values.update(correspondence_claims(rel, 1))
     k = int(np.argmin(np.abs(spec["amplitude"] - science["report_amplitude_mm"] * 1e-3)))
+    ke = int(np.argmin(np.abs(errors["amplitude"] - spec["amplitude"][k])))
+    values.update(chosen_order_claims(errors["chosen/relative_error"][ke],
+                                      spec["reported"][k]))
+    anti, anti_holds = h2_antidiagonal_claims(g["antidiagonal/f"], g["antidiagonal/H1"],
+                                              g["antidiagonal/H2"])
+    values.update(anti)
     values.update(harmonic_peak_claims(spec["f"], spec["Y"][k], spec["reported"][k]))
     f_res = float(g["f"][int(np.argmax(np.abs(g["H1"])))])
     amps = np.array([float(s["amplitude"]) for s in sims])
@@ -47,6 +58,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         values[cid] = normalized_fundamental_ratio(norm, used)
         if not np.isnan(v):
             holds[cid] = bool(v == 1.0)
+    holds.update(anti_holds)
     for name, norm, used in (("simulation", norm_sim, used_sim), ("model", norm_mod, used_mod)):
         log.info("|Y1|/A at %.2f Hz (%s): %s; amplitudes compared: %s", f_res, name,
                  np.array2string(norm, precision=4), np.array2string(amps[used] * 1e3))

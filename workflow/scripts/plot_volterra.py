@@ -11,7 +11,6 @@ from camless.artifacts import read_artifact
 from camless.plots import save_figure
 from camless.plots import volterra as plots
 from camless.runlog import stage_log
-from camless.volterra.gfrf import antidiagonal
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     which = snakemake.params.figure
@@ -30,11 +29,12 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         fig = plots.fig_3_1_output_dft(art["f"], art["Y"], art["valid"], float(art["amplitude"]))
     elif which == "3.5":
         g = read_artifact(inp.gfrf, stage="volterra_gfrf",
-                          require=["f", "H1", "grid_f", "H2", "H3_slice"])
-        fa, ma = antidiagonal(g["grid_f"], g["H2"])
+                          require=["f", "H1", "grid_f", "H2", "H3_slice", "antidiagonal/f",
+                                   "antidiagonal/H2"])
+        ma = np.abs(g["antidiagonal/H2"])
         fig = plots.fig_3_5_gfrfs(g["f"], g["H1"], g["grid_f"], g["grid_f"], g["H2"],
                                   g["H3_slice"], float(g.attrs["h3_f3_Hz"]),
-                                  antidiagonal=(fa, ma / ma.max()))
+                                  antidiagonal=(g["antidiagonal/f"], ma / ma.max()))
     elif which in ("3.6", "3.7"):
         spec = read_artifact(inp.spectra, stage="volterra_spectra",
                              require=["f", "amplitude", "Y", "reported", "error_estimate",

@@ -53,6 +53,16 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                                              f"{desc} [order N - 1, harmonic m]; NaN: no tone")
         data[f"{orifice}/n_frequencies"] = Data(err.n_frequencies, "1",
                                                 "frequencies valid in both [order, harmonic]")
+        # the spectra as Fig. 3.6 draws them: each tone at its chosen order
+        ok = spec["reported"][k] & sim["valid"]
+        H1 = spec["Y"].shape[-1]
+        chosen = np.median(np.abs(spec["Y"][k, ok] - sim["Y"][ok, :H1])
+                           / np.abs(sim["Y"][ok, :H1]), axis=0)
+        log.info("%s orifice: median relative error per harmonic at the chosen orders %s",
+                 orifice, np.array2string(chosen, precision=4))
+        data[f"{orifice}/chosen_relative_median"] = Data(
+            chosen, "1", "median over the tones reported and valid of |Y - Y_sim| / |Y_sim| at "
+            "the orders chosen per tone [harmonic m]")
     data["orders"] = Data(err.orders, "1", "truncation orders N")
     data["harmonics"] = Data(err.harmonics, "1", "harmonics m")
     # the estimate against the plant it estimates (smooth orifice), at every amplitude

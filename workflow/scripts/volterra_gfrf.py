@@ -10,7 +10,7 @@ from camless.actuator.linear import frequency_response, linearize
 from camless.artifacts import Data, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.carleman import carleman
-from camless.volterra.gfrf import gfrf, gfrf_carleman
+from camless.volterra.gfrf import antidiagonal, gfrf, gfrf_carleman, ridge_summary
 from camless.volterra.plant import actuator_from_config
 from camless.volterra.taylor import polynomial_system
 
@@ -34,6 +34,13 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     h2 = gfrf(poly, np.stack([F1, F2], axis=-1))
     h3 = gfrf(poly, np.stack([F1, F2, np.full_like(F1, g["h3_f3_Hz"])], axis=-1))
     log.info("H2 on a %d x %d grid, H3 slice at f3 = %g Hz", grid.size, grid.size, g["h3_f3_Hz"])
+    # the anti-diagonal H2(f, -f) at 0.5 Hz, beside H1 there (why |H2| peaks where it does)
+    f_anti = np.arange(0.5, sp["f_max_Hz"] + 0.25, 0.5)
+    h1_anti, h2_anti = antidiagonal(poly, f_anti)
+    ridge = ridge_summary(f_anti, np.abs(h2_anti), 25.0)
+    log.info("anti-diagonal |H2(f, -f)| peaks at %.1f Hz; at 25 Hz %.3f of it; above 0.9 of it "
+             "over %.1f-%.1f Hz; |H1| peaks at %.1f Hz", ridge["f_peak"], ridge["ref_fraction"],
+             ridge["f_lo"], ridge["f_hi"], f_anti[np.argmax(np.abs(h1_anti))])
     # literal Carleman reference on random tuples (seeded), orders 1..min(N, 4)
     rng = np.random.default_rng(20260101)
     n_max = min(N, 4)
@@ -54,6 +61,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         "grid_f": Data(grid, "Hz", "axis of the H2 / H3 grids (both arguments)"),
         "H2": Data(h2, "1/mm", "H2(j 2 pi f1, j 2 pi f2) [f1 index, f2 index], eq. (3.45)"),
         "H3_slice": Data(h3, "1/mm^2", "H3(j 2 pi f1, j 2 pi f2, j 2 pi h3_f3_Hz), eq. (3.46)"),
+        "antidiagonal/f": Data(f_anti, "Hz", "frequencies f of the anti-diagonal (f, -f)"),
+        "antidiagonal/H1": Data(h1_anti, "m/m", "H1(j 2 pi f) there"),
+        "antidiagonal/H2": Data(h2_anti, "1/mm", "H2(j 2 pi f, -j 2 pi f), eq. (3.45)"),
         "check/h1_vs_linear_max_rel": Data(h1_err, "1", "max |H1 - foundation H1| / |H1|"),
         "check/literal_vs_fast_rel": Data(check, "1", "relative difference, literal Carleman "
                                           "(3.47) vs harmonic probing [order - 1, tuple]"),

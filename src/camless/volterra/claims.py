@@ -8,8 +8,11 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["correspondence_claims", "fundamental_amplitude_claims", "h2_peak_claims",
-           "h3_peak_claims", "harmonic_peak_claims", "normalized_fundamental_ratio"]
+from camless.volterra.gfrf import ridge_summary
+
+__all__ = ["chosen_order_claims", "correspondence_claims", "fundamental_amplitude_claims",
+           "h2_antidiagonal_claims", "h2_peak_claims", "h3_peak_claims", "harmonic_peak_claims",
+           "normalized_fundamental_ratio"]
 
 
 def _grid_peak(f1_hz, f2_hz, values, prefix: str) -> dict[str, float]:
@@ -142,3 +145,61 @@ def normalized_fundamental_ratio(normalized, used) -> float:
     """
     x = np.asarray(normalized, dtype=float)[np.asarray(used, bool)]
     return float(x[-1] / x[0]) if x.size >= 2 else float("nan")
+
+
+def h2_antidiagonal_claims(f_hz, h1, h2, f_ref_hz: float = 25.0, level: float = 0.9,
+                           max_spread: float = 1.05) -> tuple[dict[str, float], dict[str, bool]]:
+    """Why the largest ``|H2|`` is not at (25, -25) Hz (Fig. 3.5b), from the anti-diagonal.
+
+    Parameters
+    ----------
+    f_hz : ndarray, shape (P,)
+        Frequencies f > 0 [Hz].
+    h1, h2 : ndarray of complex, shape (P,)
+        ``H1(j w)`` and ``H2(j w, -j w)`` there.
+    f_ref_hz : float
+        The thesis's reading of the peak.
+    level : float
+        Level of the ridge, relative to the peak.
+    max_spread : float
+        ``h2_antidiagonal_ratio_spread`` holds if the ratio below varies by less than this.
+
+    Returns
+    -------
+    values : dict
+        ``h2_antidiagonal_ratio_spread``: max/min over f of ``|H2(f, -f)| / (w^2 |H1(f)|^2)``;
+        ``h2_at_25hz_fraction``: ``|H2(f_ref, -f_ref)|`` over the anti-diagonal maximum;
+        ``h2_ridge_low_frequency`` / ``h2_ridge_high_frequency``: ends of the band around the
+        maximum where ``|H2(f, -f)|`` stays above ``level`` times it [Hz].
+    holds : dict
+        The spread is below ``max_spread`` (|H2| follows w^2 |H1|^2); the ridge lies above
+        ``f_ref_hz`` (its low end is above it) and contains the peak (its high end is at or
+        above it).
+    """
+    f = np.asarray(f_hz, dtype=float)
+    ratio = np.abs(h2) / ((2 * np.pi * f) ** 2 * np.abs(h1) ** 2)
+    r = ridge_summary(f, np.abs(h2), f_ref_hz, level)
+    values = {"h2_antidiagonal_ratio_spread": float(ratio.max() / ratio.min()),
+              "h2_at_25hz_fraction": r["ref_fraction"],
+              "h2_ridge_low_frequency": r["f_lo"], "h2_ridge_high_frequency": r["f_hi"]}
+    holds = {"h2_antidiagonal_ratio_spread": values["h2_antidiagonal_ratio_spread"] < max_spread,
+             "h2_ridge_low_frequency": r["f_lo"] > f_ref_hz,
+             "h2_ridge_high_frequency": r["f_hi"] >= r["f_peak"]}
+    return values, holds
+
+
+def chosen_order_claims(relative_error, reported, harmonics=(2, 3, 4)) -> dict[str, float]:
+    """Largest relative error of harmonics 2..4 of the chosen-order spectra against the
+    smooth-orifice simulation at one amplitude (Fig. 3.6, issue 12 item 2).
+
+    Parameters
+    ----------
+    relative_error : ndarray, shape (F, H + 1)
+        ``|Y - Y_sim| / |Y_sim|`` at the orders chosen per tone (NaN where not compared).
+    reported : ndarray of bool, shape (F,)
+    """
+    rel = np.asarray(relative_error, dtype=float)[np.asarray(reported, bool)]
+    cols = [m for m in harmonics if m < rel.shape[1]]
+    value = float(np.nanmax(rel[:, cols])) if rel.size and np.isfinite(rel[:, cols]).any() \
+        else float("nan")
+    return {"spectra_match_tanh_orifice_harmonics_max": value}

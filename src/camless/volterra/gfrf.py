@@ -161,28 +161,14 @@ def gfrf_carleman(carl: CarlemanSystem, f_hz, *, reuse_factorizations: bool = Tr
     return complex(total / math.factorial(n))
 
 
-def antidiagonal(grid_f_hz, h2) -> tuple[np.ndarray, np.ndarray]:
-    """``|H2(j w, -j w)|`` read off a square GFRF grid (both axes ``grid_f_hz``).
+def antidiagonal(poly: PolynomialSystem, f_hz) -> tuple[np.ndarray, np.ndarray]:
+    """``H1(j w)`` and ``H2(j w, -j w)`` at the frequencies ``f_hz`` (Fig. 3.5b's anti-diagonal).
 
-    Parameters
-    ----------
-    grid_f_hz : ndarray, shape (G,)
-        Axis of both arguments [Hz], containing ``-f`` for each ``f >= 0`` it contains.
-    h2 : ndarray, shape (G, G)
-
-    Returns
-    -------
-    f : ndarray, shape (P,)
-        Frequencies ``f >= 0`` of the grid [Hz].
-    magnitude : ndarray, shape (P,)
-        ``|H2(j 2 pi f, -j 2 pi f)|``.
+    On it the orifice rectifies the spool motion into a DC flow and the spool follows the
+    piston velocity, so ``|H2(f, -f)| ~ const * w^2 |H1(f)|^2`` (tests/volterra/test_gfrf.py).
     """
-    g = np.asarray(grid_f_hz, dtype=float)
-    i = np.flatnonzero(g >= 0)
-    j = np.array([int(np.argmin(np.abs(g + g[k]))) for k in i])
-    if not np.allclose(g[j], -g[i], atol=1e-9 * max(1.0, np.abs(g).max())):
-        raise ValueError("the grid does not contain -f for every f >= 0")
-    return g[i], np.abs(np.asarray(h2)[i, j])
+    f = np.atleast_1d(np.asarray(f_hz, dtype=float))
+    return gfrf(poly, f[:, None]), gfrf(poly, np.stack([f, -f], axis=-1))
 
 
 def ridge_summary(f_hz, magnitude, f_ref_hz: float, level: float = 0.9) -> dict[str, float]:
