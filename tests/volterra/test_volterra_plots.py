@@ -23,7 +23,8 @@ def test_every_figure_builds_from_arrays(actuator):
                               error_estimate=np.abs(Y[0, :, :5]) * 0.1,
                               meets_target=np.abs(Y[0, :, :5]) > 0.5, order=np.full(10, 6),
                               Y_sim_alt=Y[0], alt_label="alt", target=0.05),
-        plots.fig_3_7_fundamental(f, amps, Y, valid, Y, valid, np.abs(Y) * 0.05),
+        plots.fig_3_7_fundamental(f, amps, Y, valid, Y, valid, np.abs(Y) * 0.05,
+                                  np.abs(Y) > 0.3),
         plots.fig_order_errors(np.arange(1, 7), np.arange(5), rng.uniform(size=(6, 5)),
                                rng.uniform(size=(6, 5)), np.full((6, 5), 3), 1.25e-3, 0.05),
     ]

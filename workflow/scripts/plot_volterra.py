@@ -54,7 +54,8 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                 target=float(spec.attrs["target_relative_error"]))
         else:
             fig = plots.fig_3_7_fundamental(spec["f"], spec["amplitude"], Ys, valid, spec["Y"],
-                                            spec["reported"], spec["error_estimate"])
+                                            spec["reported"], spec["error_estimate"],
+                                            spec["meets_target"])
     elif which == "3.8":
         o = read_artifact(inp.orifice, stage="volterra_orifice",
                           require=["x_s", "p_c", "q_tanh", "q_sharp", "range_amplitude",

@@ -184,7 +184,7 @@ def fig_3_6_spectra(f_hz, Y_model, model_valid, Y_sim, sim_valid, amplitude_m: f
 
 
 def fig_3_7_fundamental(f_hz, amplitudes_m, Y_sim, sim_valid, Y_model, model_valid,
-                        error_estimate=None) -> Figure:
+                        error_estimate=None, meets_target=None) -> Figure:
     """Fig. 3.7: normalized fundamental |Y(jω)|/A, simulation (left) and model (right).
 
     Amplitudes in the thesis's styles (0.50 mm solid blue, 1.25 mm dashed red, 1.75 mm
@@ -198,6 +198,8 @@ def fig_3_7_fundamental(f_hz, amplitudes_m, Y_sim, sim_valid, Y_model, model_val
     sim_valid, model_valid : ndarray of bool, shape (K, F)
     error_estimate : ndarray, shape (K, F, H), optional
         Model truncation-error estimate [m], drawn as a band.
+    meets_target : ndarray of bool, shape (K, F, H), optional
+        Model fundamentals whose estimate misses the target are drawn as hollow markers.
     """
     fig, axes = new_figure(1, 2, width_in=9.0, height_in=3.6, sharey=True)
     for ax, Y, valid, title in ((axes[0], Y_sim, sim_valid, "simulation, smooth orifice"),
@@ -210,7 +212,14 @@ def fig_3_7_fundamental(f_hz, amplitudes_m, Y_sim, sim_valid, Y_model, model_val
                                 label=f"A = {A * 1e3:.2f} mm withheld")
                 if error_estimate is not None:
                     e = np.asarray(error_estimate)[k, :, 1] / A
-                    ax.fill_between(f_hz, y - e, y + e, color=c, alpha=0.25, lw=0)
+                    ax.fill_between(f_hz, y - e, y + e, color=c, alpha=0.25, lw=0,
+                                    label=f"A = {A * 1e3:.2f} mm estimated error"
+                                    if np.nanmax(e, initial=0.0) > 0 else None)
+                if meets_target is not None:
+                    bad = np.asarray(valid[k], bool) & ~np.asarray(meets_target, bool)[k, :, 1]
+                    if bad.any():
+                        ax.plot(np.asarray(f_hz)[bad], y[bad], "o", mfc="none", mec=c, ms=4,
+                                label=f"A = {A * 1e3:.2f} mm beyond target (hollow)")
             else:
                 _withheld_spans(ax, f_hz, ~np.asarray(valid[k], bool), color=c,
                                 label=f"A = {A * 1e3:.2f} mm: no valid steady state")
