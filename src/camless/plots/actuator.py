@@ -30,7 +30,9 @@ def plot_h1(f_hz: np.ndarray, h1: np.ndarray, f_res_hz: float | None = None) -> 
     ax_mag.set_ylabel(r"$|H_1|$ [m/m]")
     ax_mag.set_title("First-order GFRF of the stabilized actuator (thesis Fig. 3.5a)")
     ax_mag.legend(loc="upper right")
-    ax_ph.plot(f_hz, np.degrees(np.unwrap(np.angle(h1))), color="C1", lw=1.5)
+    ax_ph.plot(f_hz, np.degrees(np.unwrap(np.angle(h1))), color="C1", lw=1.5,
+               label=r"$\angle H_1(j\omega)$")
+    ax_ph.legend(loc="upper right")
     ax_ph.set_ylabel(r"$\angle H_1$ [deg]")
     ax_ph.set_xlabel("frequency [Hz]")
     ax_ph.set_xlim(f_hz[0], f_hz[-1])
