@@ -11,7 +11,7 @@ import csv
 
 import numpy as np
 
-from camless.artifacts import Data, read_artifact, write_artifact
+from camless.artifacts import Data, atomic_open, read_artifact, write_artifact
 from camless.runlog import stage_log
 from camless.volterra.compare import SIM_ACCURACY, estimate_exceedance, harmonic_errors
 
@@ -100,7 +100,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                    attrs={"amplitude_mm": float(amps[k] * 1e3), "sim_accuracy": SIM_ACCURACY,
                           "sim_orifice": science["smooth_orifice"],
                           "target_relative_error": float(spec.attrs["target_relative_error"])})
-    with open(snakemake.output.csv, "w", newline="") as fh:
+    with atomic_open(snakemake.output.csv, newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["orifice", "order_N", "harmonic_m", "rel_median", "rel_max",
                     "rel_to_Y1_median", "rel_to_Y1_max", "n_frequencies"])
