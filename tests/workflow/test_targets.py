@@ -43,7 +43,7 @@ def test_deleting_an_intermediate_plans_its_rebuild(copy_of_smoke):
     results = copy_of_smoke / "results"
     assert "Nothing to be done" in run_snakemake(copy_of_smoke, "-n", *CI)
     deleted = ["engine/calibration.h5", "engine/sensitivity/lift_1.h5",
-               "actuator/volterra_gfrf.h5", "actuator/sweep/tanh_A1.25mm.h5"]
+               "volterra/volterra_gfrf.h5", "volterra/sweep/tanh_A1.25mm.h5"]
     deleted = [rel for rel in deleted if (results / rel).is_file()]
     assert deleted
     for rel in deleted:
