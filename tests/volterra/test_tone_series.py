@@ -32,3 +32,15 @@ def test_bad_requests(poly6):
         tone_state_orders(poly6, [0.0], 4)
     with pytest.raises(ValueError, match="n_max"):
         tone_state_orders(poly6, [10.0], 0)
+
+
+def test_two_state_nested_form_equals_the_monomial_recursion(actuator):
+    """The fast path for two nonlinear states (Horner form over x_s) against the generic
+    monomial recursion, to order 12."""
+    from camless.volterra.taylor import polynomial_system
+
+    poly = polynomial_system(actuator, order=12)
+    f = np.array([2.0, 29.0, 91.0])
+    fast = tone_state_orders(poly, f, 12)
+    generic = tone_state_orders(poly, f, 12, _generic=True)
+    np.testing.assert_allclose(fast, generic, rtol=0, atol=1e-13 * np.abs(generic).max())

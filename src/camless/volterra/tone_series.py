@@ -18,8 +18,10 @@ gives every harmonic exactly; each harmonic ``m`` is then solved with ``(j m w I
 
 The nonlinear terms are formed over the states in nonlinear terms only
 (:attr:`~camless.volterra.taylor.PolynomialSystem.monomials`: the Kronecker terms restricted to
-p_c and x_s, symmetrized into monomials), with the power-series products of the monomials built
-recursively (``[z^alpha]_n = sum_l [z_i]_l [z^(alpha - e_i)]_(n-l)``).
+p_c and x_s, symmetrized into monomials).  With two such states (the actuator) the field is
+evaluated in nested form, ``H_0`` with ``H_i = Q_i(u) + v H_{i+1}``, each power-series product one
+vectorized Cauchy sum over the orders; otherwise the monomials' products are built recursively
+(``[z^alpha]_n = sum_l [z_i]_l [z^(alpha - e_i)]_(n-l)``).  Both give the same numbers (tested).
 """
 
 from __future__ import annotations
@@ -49,7 +51,8 @@ def _as_slice(idx: list[int]):
     return np.array(idx)
 
 
-def tone_state_orders(poly: PolynomialSystem, f_hz, n_max: int) -> np.ndarray:
+def tone_state_orders(poly: PolynomialSystem, f_hz, n_max: int, *,
+                      _generic: bool = False) -> np.ndarray:
     """Harmonic phasors of the order-n state terms ``z_n`` for the unit tone ``u = sin(wt)``.
 
     Parameters
@@ -84,6 +87,8 @@ def tone_state_orders(poly: PolynomialSystem, f_hz, n_max: int) -> np.ndarray:
                       - poly.A1)  # (F, M/2 + 1, n, n) resolvents per harmonic
     act = poly.states
     a = act.size
+    if a == 2 and not _generic:
+        return _two_state_orders(poly, R, theta, harm, n_max)
     monos = _all_monomials(a, n_max)
     index = {m: i for i, m in enumerate(monos)}
     # recursion of each monomial of degree >= 2, z^alpha = z_i z^(alpha - e_i) with i its first
@@ -129,4 +134,58 @@ def tone_state_orders(poly: PolynomialSystem, f_hz, n_max: int) -> np.ndarray:
         zn = np.fft.irfft(Zh, n=M, axis=1)  # (F, M, n)
         P[n][:a] = zn[:, :Mh, act].transpose(2, 0, 1).reshape(a, FM)
         X[n - 1] = 2.0 / M * Zh[:, :n_max + 1]
+    return X
+
+
+def _solve_order(rhs, R, harm, n, M, n_max):
+    """Harmonics of z_n from the sampled right-hand side (F, M, n_states): solve each harmonic
+    of n's parity with its resolvent; returns (samples (F, M, n), phasors (F, n_max + 1, n))."""
+    Xh = np.fft.rfft(rhs, axis=1)
+    keep = ((harm - n) % 2 == 0) & (harm <= n)
+    Zh = np.where(keep[None, :, None], np.einsum("fhij,fhj->fhi", R, Xh), 0.0)
+    return np.fft.irfft(Zh, n=M, axis=1), 2.0 / M * Zh[:, :n_max + 1]
+
+
+def _two_state_orders(poly: PolynomialSystem, R, theta, harm, n_max: int) -> np.ndarray:
+    """:func:`tone_state_orders` for two states in nonlinear terms, u = z[states[0]] and
+    v = z[states[1]], in nested (Horner) form: the field is ``H_0`` with
+    ``H_i = Q_i(u) + v H_{i+1}``, ``Q_i(u) = sum_j c_ij u^j``, and every power-series product
+    is one vectorized Cauchy sum over the orders (the same numbers as the monomial recursion,
+    a few array operations per order instead of one per monomial and order)."""
+    F, M = R.shape[0], theta.size
+    n_st = poly.n
+    rows = np.flatnonzero(np.any([np.any(c != 0, axis=1) for _, c in poly.monomials], axis=0)) \
+        if poly.monomials else np.array([], dtype=int)
+    I = n_max + 1  # powers of v (and of u): 0..n_max
+    c = np.zeros((rows.size, I, I))  # c[r, i, j]: coefficient of v^i u^j in row rows[r]
+    for expo, coeffs in poly.monomials[:n_max - 1]:
+        for (e0, e1), col in zip(expo, coeffs.T, strict=True):
+            c[:, int(e1), int(e0)] += col[rows]
+    FM = F * M
+    U = np.zeros((I, n_max + 1, FM))  # U[j, n] = [u^j]_n
+    U[0, 0] = 1.0
+    Hs = np.zeros((I + 1, rows.size, n_max + 1, FM))  # Hs[i, :, n] = [H_i]_n; H_I = 0
+    Hs[:I, :, 0] = c[:, :, 0].T[:, :, None]
+    V = np.zeros((n_max + 1, FM))  # V[n] = v_n
+    X = np.zeros((n_max, F, n_max + 1, n_st), dtype=complex)
+    ui, vi = poly.states
+    for n in range(1, n_max + 1):
+        if n == 1:
+            rhs = poly.B[None, None, :] * np.sin(theta)[None, :, None] * np.ones((F, 1, 1))
+        else:
+            # [u^j]_n = sum_{l=1}^{n-1} u_l [u^(j-1)]_(n-l), j = 2..n
+            lo = np.arange(1, n)
+            U[2:n + 1, n] = np.einsum("lx,jlx->jx", U[1, lo], U[1:n, n - lo])
+            # [H_0]_n = sum_j c_0j [u^j]_n + sum_{l=1}^{n-1} v_l [H_1]_(n-l)
+            h0 = np.einsum("rj,jx->rx", c[:, 0, 2:n + 1], U[2:n + 1, n]) \
+                + np.einsum("lx,rlx->rx", V[lo], Hs[1][:, n - lo])
+            rhs = np.zeros((F, M, n_st))
+            rhs[:, :, rows] = h0.reshape(rows.size, F, M).transpose(1, 2, 0)
+        zn, X[n - 1] = _solve_order(rhs, R, harm, n, M, n_max)
+        U[1, n] = zn[:, :, ui].reshape(FM)
+        V[n] = zn[:, :, vi].reshape(FM)
+        # [Q_i]_n for every i, then [H_i]_n = [Q_i]_n + sum_{l=1}^{n} v_l [H_(i+1)]_(n-l)
+        q = np.einsum("rij,jx->irx", c[:, :, 1:n + 1], U[1:n + 1, n])
+        lo = np.arange(1, n + 1)
+        Hs[1:I, :, n] = q[1:] + np.einsum("lx,irlx->irx", V[lo], Hs[2:I + 1][:, :, n - lo])
     return X
