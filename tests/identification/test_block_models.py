@@ -8,6 +8,7 @@ A factor of 2 in the DC term, a wrong power of ``|G|`` or ``G(j k w)`` at the wr
 """
 
 import numpy as np
+import pytest
 
 from camless.identification.block_models import BlockModel
 from camless.identification.linear_block import LinearBlock
@@ -55,3 +56,60 @@ def test_closed_form_spectra_match_the_simulated_block_system(structure):
                                                       np.array([-1j * A]))[0]
         worst = max(worst, np.max(np.abs(got - want)) / np.max(np.abs(want)))
     assert worst < 1e-12, worst
+
+
+def _direct_gfrf(structure, num, den, c, f_hz):
+    """(3.50)/(3.51) written out from the stored polynomials of G: c_n prod G(jw_i) (Wiener) or
+    c_n G(j sum w_i) (Hammerstein) [m^(1-n)]."""
+    def G(f):
+        s = 2j * np.pi * f
+        return np.polyval(num, s) / np.polyval(den, s)
+
+    n = len(f_hz)
+    if structure == "wiener":
+        return c[n - 1] * np.prod([G(f) for f in f_hz])
+    return c[n - 1] * G(sum(f_hz))
+
+
+def test_stored_gfrf_grids_equal_3_50_3_51_at_random_points(repo, tmp_path):
+    """The identification_gfrf stage on an identified.h5: H1, H2 and the H3 slice stored in
+    gfrf.h5 equal (3.50)/(3.51) evaluated directly from the stored G and c."""
+    import runpy
+    from types import SimpleNamespace
+
+    from ident_systems import harmonic_set, true_model
+
+    from camless.artifacts import read_artifact, write_artifact
+    from camless.identification.identify import identify
+    from camless.identification.model_io import identified_data
+
+    hs = harmonic_set(true_model("wiener"), 1e-3, seed=7)
+    ident = write_artifact(tmp_path / "identified.h5", stage="identification_fit", params={},
+                           **identified_data(identify(hs), hs))
+    science = {"spectra": {"f_min_Hz": 1.0, "f_max_Hz": 200.0, "n_frequencies": 57},
+               "gfrf": {"grid_f_max_Hz": 150.0, "n_grid": 31, "h3_f3_Hz": 25.0}}
+    out = tmp_path / "gfrf.h5"
+    fake = SimpleNamespace(input=SimpleNamespace(identified=str(ident)), output=[str(out)],
+                           log=[str(tmp_path / "gfrf.log")], rule="identification_gfrf",
+                           params=SimpleNamespace(science=science, code="test"))
+    runpy.run_path(str(repo / "workflow/scripts/identification_gfrf.py"),
+                   init_globals={"snakemake": fake})
+    gf = read_artifact(out, stage="identification_gfrf")
+    src = read_artifact(ident)
+    f, grid = gf["f"], gf["grid_f"]
+    assert f.size == 57 and grid.size == 31 and grid[0] == -150.0
+    assert gf.units["wiener/H2"] == "1/mm" and gf.units["hammerstein/H3_slice"] == "1/mm^2"
+    rng = np.random.default_rng(2026)
+    for s in ("wiener", "hammerstein"):
+        num, den, c = src[f"{s}/numerator"], src[f"{s}/denominator"], src[f"{s}/c"]
+        H1, H2, H3 = gf[f"{s}/H1"], gf[f"{s}/H2"], gf[f"{s}/H3_slice"]
+        assert H2.shape == H3.shape == (31, 31)
+        for k in rng.integers(0, f.size, 5):
+            assert H1[k] == pytest.approx(_direct_gfrf(s, num, den, c, [f[k]]), rel=1e-10)
+        for i, j in rng.integers(0, grid.size, (8, 2)):
+            want2 = _direct_gfrf(s, num, den, c, [grid[i], grid[j]]) * 1e-3      # 1/m -> 1/mm
+            want3 = _direct_gfrf(s, num, den, c, [grid[i], grid[j], 25.0]) * 1e-6
+            assert H2[i, j] == pytest.approx(want2, rel=1e-10)
+            assert H3[i, j] == pytest.approx(want3, rel=1e-10)
+    # the two structures' H2 differ off the axes (a swapped structure would fail above)
+    assert not np.allclose(gf["wiener/H2"], gf["hammerstein/H2"])

@@ -1,8 +1,9 @@
 # Identification strand, thesis section 3.4: sine-sweep records (the measurement stand-in, or the
 # user's) -> harmonics with noise -> SK on T(jw) = G(jw)/G(-jw) -> Wiener and Hammerstein models
-# (3.48)-(3.78) -> spectra against the measurements and the analytic Volterra model -> Figs.
-# 3.10-3.12, claims.  Plant and operating point from `actuator:`, the analytic model's settings
-# and the GFRF grid from `volterra:`, everything else from `identification:`.
+# (3.48)-(3.78) -> their GFRFs (3.50)/(3.51), and spectra against the measurements and the
+# analytic Volterra model -> Figs. 3.10-3.12, claims.  Plant and operating point from
+# `actuator:`, the analytic model's settings and the GFRF grid from `volterra:`, everything else
+# from `identification:`.
 
 IDC = config["identification"]
 IDC_SYNTHETIC = IDC["records"]["source"] == "synthetic"
@@ -110,7 +111,32 @@ rule identification_spectra:
         "../scripts/identification_spectra.py"
 
 
+rule identification_gfrf:
+    """GFRFs (3.50)/(3.51) of the identified Wiener and Hammerstein models: H1, H2 grid, H3 slice on Fig. 3.5's axes"""
+    message:
+        "Identification: GFRFs H1, H2, H3 slice of the identified models on a {VOL[gfrf][n_grid]}^2 grid"
+    input:
+        identified=rules.identification_fit.output[0],
+    output:
+        f"{RESULTS}/identification/gfrf.h5",
+    params:
+        science={
+            "spectra": VOL_GRID,
+            "gfrf": pick(VOL["gfrf"], "grid_f_max_Hz", "n_grid", "h3_f3_Hz"),
+        },
+        code=code_hash("identification_gfrf.py"),
+    log:
+        log_path("identification", "gfrf"),
+    benchmark:
+        bench_path("identification", "gfrf")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/identification_gfrf.py"
+
+
 ALL_TARGETS.extend(rules.identification_spectra.output)
+ALL_TARGETS.extend(rules.identification_gfrf.output)
 if IDC_SYNTHETIC:
     ALL_TARGETS.extend(rules.identification_experiment.output)
 
@@ -118,9 +144,9 @@ if IDC_SYNTHETIC:
 # figure -> (file name, caption, inputs)
 _IDC_FIGS = {
     "3.10": ("fig_3_10_wiener_gfrfs", "fig_3_10",
-             {"identified": rules.identification_fit.output[0]}),
+             {"gfrf": rules.identification_gfrf.output[0]}),
     "3.11": ("fig_3_11_hammerstein_gfrfs", "fig_3_11",
-             {"identified": rules.identification_fit.output[0]}),
+             {"gfrf": rules.identification_gfrf.output[0]}),
     "3.12": ("fig_3_12_spectra", "fig_3_12",
              {"spectra": rules.identification_spectra.output[0]}),
     "validation": ("order_validation", "identification_validation",
@@ -130,7 +156,7 @@ _IDC_FIGS = {
 for _fig, (_name, _caption, _inputs) in _IDC_FIGS.items():
 
     rule:
-        """Figs. 3.10, 3.11 (GFRFs (3.50)/(3.51) on Fig. 3.5's axes), 3.12 (spectra) or the order-validation curve"""
+        """Figs. 3.10, 3.11 (GFRFs (3.50)/(3.51) from gfrf.h5, on Fig. 3.5's axes), 3.12 (spectra) or the order-validation curve"""
         name:
             f"plot_identification_{_fig.replace('.', '_')}"
         message:
@@ -146,9 +172,6 @@ for _fig, (_name, _caption, _inputs) in _IDC_FIGS.items():
             ),
         params:
             figure=_fig,
-            science=({"spectra": VOL_GRID,
-                      "gfrf": pick(VOL["gfrf"], "grid_f_max_Hz", "n_grid", "h3_f3_Hz")}
-                     if _fig in ("3.10", "3.11") else {}),
             code=code_hash("plot_identification.py"),
         log:
             log_path("identification", f"plot_{_fig.replace('.', '_')}"),

@@ -24,7 +24,7 @@ import numpy as np
 
 from camless.identification.linear_block import LinearBlock
 
-__all__ = ["STRUCTURES", "BlockModel", "fit_static", "regressor"]
+__all__ = ["STRUCTURES", "BlockModel", "GfrfGrids", "fit_static", "gfrf_grids", "regressor"]
 
 STRUCTURES = ("wiener", "hammerstein")
 
@@ -133,3 +133,58 @@ class BlockModel:
                 H = H * self.block(si)
             return H
         return self.c[n - 1] * self.block(sum(s))
+
+
+@dataclass(frozen=True)
+class GfrfGrids:
+    """GFRFs of one identified model on the axes of Fig. 3.5 (Figs. 3.10/3.11).
+
+    Attributes
+    ----------
+    f : ndarray, shape (K,)
+        Input frequencies of ``H1`` [Hz].
+    H1 : ndarray of complex, shape (K,)
+        ``H_1(j 2 pi f)`` [m/m].
+    grid_f : ndarray, shape (M,)
+        Axis of the ``H2`` and ``H3`` grids, both arguments [Hz].
+    H2 : ndarray of complex, shape (M, M)
+        ``H_2(j 2 pi f1, j 2 pi f2)``, ``[f1 index, f2 index]`` [1/m].
+    H3_slice : ndarray of complex, shape (M, M)
+        ``H_3(j 2 pi f1, j 2 pi f2, j 2 pi f3)`` at the fixed ``f3`` [1/m^2].
+    f3_hz : float
+        The fixed third argument of the ``H3`` slice [Hz].
+    """
+
+    f: np.ndarray
+    H1: np.ndarray
+    grid_f: np.ndarray
+    H2: np.ndarray
+    H3_slice: np.ndarray
+    f3_hz: float
+
+
+def gfrf_grids(model: BlockModel, f_hz, grid_f_hz, f3_hz: float) -> GfrfGrids:
+    """``H1`` on a line, ``H2`` on a square grid and an ``H3`` slice, (3.50)/(3.51).
+
+    Parameters
+    ----------
+    model : BlockModel
+        An identified Wiener or Hammerstein model.
+    f_hz : array_like, shape (K,)
+        Frequencies of ``H1`` [Hz].
+    grid_f_hz : array_like, shape (M,)
+        Axis of the ``H2`` / ``H3`` grids (both arguments) [Hz].
+    f3_hz : float
+        Third argument of the ``H3`` slice [Hz].
+
+    Returns
+    -------
+    GfrfGrids
+        In SI units, ``m^(1-n)``.
+    """
+    f = np.asarray(f_hz, dtype=float)
+    grid = np.asarray(grid_f_hz, dtype=float)
+    F1, F2 = np.meshgrid(grid, grid, indexing="ij")
+    return GfrfGrids(f=f, H1=model.gfrf(f), grid_f=grid, H2=model.gfrf(F1, F2),
+                     H3_slice=model.gfrf(F1, F2, np.full_like(F1, float(f3_hz))),
+                     f3_hz=float(f3_hz))
