@@ -9,9 +9,16 @@ from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
+from camless.config.budget import over_budget
 from camless.engine.table import VALVE_NAMES, TableError, load_table_2_1
 
-__all__ = ["VALVE_NAMES", "check_engine_config", "sensitivity_axes"]
+__all__ = ["VALVE_NAMES", "check_engine_config", "sensitivity_axes", "size_budget_messages"]
+
+# Measured costs (a loaded 2-core machine, Dec 2026; the budget errs on the slow side):
+#: arrays of 8 B held per output grid point and simulated case (states, flows, copies)
+_ARRAYS_PER_POINT = 20
+#: seconds per simulated cycle (two-zone model, solver tolerances of config.yaml)
+_SECONDS_PER_CYCLE = 0.5
 
 _P_RANGE_PA = (1.0e3, 5.0e7)
 _T_RANGE_K = (150.0, 4000.0)
@@ -84,6 +91,35 @@ def _table_messages(eng: Mapping[str, Any], table: Mapping[str, float],
                    f"Table 2.1 in {str(path)!r}; allowed: the table's value (edit both together)")
 
 
+def size_budget_messages(eng: Mapping[str, Any]) -> Iterator[str]:
+    """Memory and time of the largest engine job against one job's budget."""
+    try:
+        span = float(eng["theta_end_cad"]) - float(eng["initial"]["theta_cad"])
+        step = float(eng["output_step_cad"])
+    except (KeyError, TypeError, ValueError):
+        return
+    points = span / step + 1
+    cases = [len(eng["eta_sweep"]["etas"]), 4]
+    cases += [len(spec["cases"]) for spec in eng["studies"].values()]
+    yield from over_budget(
+        ["engine.output_step_cad", "engine.theta_end_cad", "engine.initial.theta_cad"],
+        stage="engine_eta_sweep or engine_study",
+        how=(f"{span:g} CAD / {step:g} CAD = {points:.3g} output points x {max(cases)} cases x "
+             f"{_ARRAYS_PER_POINT} arrays x 8 B"),
+        memory_bytes=points * max(cases) * _ARRAYS_PER_POINT * 8)
+    n_cases = sum(len(spec["cases"]) for spec in eng["studies"].values())
+    cycles = int(eng["sensitivity"]["n_ramps"]) * n_cases
+    yield from over_budget(
+        ["engine.sensitivity.n_ramps", "engine.studies"], stage="engine_sensitivity",
+        how=f"{eng['sensitivity']['n_ramps']} ramps x {n_cases} study cases x "
+            f"{_SECONDS_PER_CYCLE:g} s per cycle",
+        seconds=cycles * _SECONDS_PER_CYCLE)
+    yield from over_budget(
+        ["engine.eta_sweep.etas"], stage="engine_eta_sweep",
+        how=f"{len(eng['eta_sweep']['etas'])} cycles x {_SECONDS_PER_CYCLE:g} s",
+        seconds=len(eng["eta_sweep"]["etas"]) * _SECONDS_PER_CYCLE)
+
+
 def check_engine_config(config: Mapping[str, Any], root: str | Path = ".") -> Iterator[str]:
     """Messages for engine settings that are individually valid but jointly infeasible.
 
@@ -94,7 +130,8 @@ def check_engine_config(config: Mapping[str, Any], root: str | Path = ".") -> It
       for every lift profile of the sensitivity grid;
     - the first intake opening precedes the last intake closing, likewise for the exhaust;
     - pressures and temperatures physical; the simulated window contains every valve event;
-    - every calibration window lies inside the simulated window.
+    - every calibration window lies inside the simulated window;
+    - the largest job fits one job's memory and time (:func:`size_budget_messages`).
     """
     eng = config["engine"]
     table = Path(root) / eng["table"]
@@ -184,3 +221,4 @@ def check_engine_config(config: Mapping[str, Any], root: str | Path = ".") -> It
         if not th0 <= lo < hi <= th1:
             yield (f"key '{key}': [{lo:g}, {hi:g}] must be increasing and inside the simulated "
                    f"window [{th0:g}, {th1:g}] CAD")
+    yield from size_budget_messages(eng)
