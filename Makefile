@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.camless-installed
 CORES  ?= 2
 
-.PHONY: install reproduce report test test-all smoke bench lint clean verify
+.PHONY: install reproduce report test test-all smoke bench lint clean verify test-slurm
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -46,6 +46,11 @@ lint: $(STAMP)
 ## Check every artifact under results/ (HDF5 checksums, whole PNGs); prints the --forcerun line.
 verify: $(STAMP)
 	$(BIN)/python -m camless.verify results
+
+## The smoke workflow through a one-node SLURM on this machine (root; Debian's munge, slurmctld,
+## slurmd), byte-identical to a local run; prints both times (tools/test-slurm.sh).
+test-slurm: $(STAMP)
+	tools/test-slurm.sh
 
 clean:
 	rm -rf results .snakemake

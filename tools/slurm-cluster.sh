@@ -7,7 +7,11 @@
 #
 # Use the cluster with `. DIR/env` (sets SLURM_CONF).  Needs root and the Debian packages
 # munge, slurmctld, slurmd, slurm-client (`apt-get install` them, or let `make test-slurm`
-# say so).  No containers, no systemd; nothing outside DIR is written or stopped.
+# say so).  No containers, no systemd.  Nothing outside DIR is written or stopped, except one
+# symlink: /etc/slurm/slurm.conf -> DIR/slurm.conf, made only if no slurm.conf is there and
+# removed by `stop`.  It is needed because the executor's job step (snakemake-executor-plugin-
+# slurm-jobstep) drops SLURM_CONF before its inner `srun`, which then finds no configuration
+# ("Could not establish a configuration source") unless it is at the default path.
 set -euo pipefail
 cmd=${1:?usage: slurm-cluster.sh start|stop DIR}
 dir=$(realpath -m "${2:?usage: slurm-cluster.sh start|stop DIR}")
@@ -24,6 +28,9 @@ stop() {
         fi
         rm -f "$dir/$name.pid"
     done
+    if [[ -L /etc/slurm/slurm.conf && $(readlink /etc/slurm/slurm.conf) == "$dir/slurm.conf" ]]; then
+        rm -f /etc/slurm/slurm.conf
+    fi
 }
 
 start() {
@@ -83,6 +90,14 @@ NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP OverSubscribe=NO
 CONF
     printf 'export SLURM_CONF=%q\n' "$dir/slurm.conf" > "$dir/env"
+    if [[ -e /etc/slurm/slurm.conf || -L /etc/slurm/slurm.conf ]]; then
+        echo "slurm-cluster: /etc/slurm/slurm.conf exists (a real cluster's?); not replacing it." >&2
+        echo "  Job steps will not find $dir/slurm.conf; remove it or run on another machine." >&2
+        stop
+        exit 2
+    fi
+    mkdir -p /etc/slurm
+    ln -s "$dir/slurm.conf" /etc/slurm/slurm.conf
     export SLURM_CONF="$dir/slurm.conf"
     slurmctld -f "$dir/slurm.conf"
     slurmd -f "$dir/slurm.conf"
@@ -95,7 +110,7 @@ CONF
     done
     echo "slurm-cluster: the node did not come up; logs in $dir/log" >&2
     sinfo >&2 || true
-    tail -5 "$dir"/log/*.log >&2 || true
+    tail -n 5 "$dir"/log/*.log >&2 || true
     stop
     exit 1
 }

@@ -12,9 +12,9 @@ SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 pytestmark = pytest.mark.workflow
 
 
-def _run(*args):
+def _run(*args, env=None):
     return subprocess.run([SNAKEMAKE, *args], cwd=REPO, capture_output=True, text=True,
-                          timeout=300)
+                          timeout=300, env=env)
 
 
 def test_lint_is_clean():
@@ -24,12 +24,35 @@ def test_lint_is_clean():
 
 
 def test_slurm_profile_dry_run():
+    """Account and partition come from the environment, keeping every profile resource."""
+    import os
+
+    env = dict(os.environ, CAMLESS_SLURM_PARTITION="short", CAMLESS_SLURM_ACCOUNT="proj42")
     proc = _run("--workflow-profile", "workflow/profiles/slurm", "--executor", "slurm", "-n",
-                "--forceall")
+                "--forceall", env=env)
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
-    assert "workflow/profiles/slurm" in out
-    assert "slurm_partition=main" in out and "Job stats" in out
+    assert "workflow/profiles/slurm" in out and "Job stats" in out
+    assert "slurm_account=proj42, slurm_partition=short, runtime=10" in out
+    assert "Group job plots" in out and "Group job claims" in out
+    env.pop("CAMLESS_SLURM_PARTITION")
+    out = _run("--workflow-profile", "workflow/profiles/slurm", "-n", env=env).stdout
+    assert "slurm_partition=main" not in out
+
+
+def test_slurm_profile_survives_clusters_without_accounting():
+    """sacct fails without accounting: the profile polls squeue, and groups stay 2 CPUs wide."""
+    import yaml
+
+    profile = yaml.safe_load((REPO / "workflow/profiles/slurm/config.yaml").read_text())
+    assert profile["slurm-status-command"] == "squeue"
+    assert profile["slurm-init-seconds-before-status-checks"] * 3 <= 300  # SLURM's MinJobAge
+    assert "--default-resources" not in (REPO / "README.md").read_text().split(
+        "## Running on SLURM")[1].split("```")[1], "README must not replace default-resources"
+    assert profile["resources"]["cpus_per_task"] <= 2
+    assert profile["set-resource-scopes"]["cpus_per_task"] == "local"
+    rules = set(_run("--list-rules").stdout.split())
+    assert set(profile["groups"]) <= rules
 
 
 def test_slurm_resources_name_existing_rules():

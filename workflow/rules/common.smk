@@ -42,11 +42,11 @@ def default_targets():
     plain ``snakemake`` rebuild it (tests/workflow/test_targets.py holds every strand to it).
     """
     targets = list(ALL_TARGETS)
-    for rule in workflow.rules:
-        if rule.name == "all":
+    for each in workflow.rules:
+        if each.name == "all":
             continue
-        files = [f for f in rule.output if not is_flagged(f, "temp")]
-        files += [f for f in rule.input if str(f).startswith(f"{RESULTS}/")]
+        files = [f for f in each.output if not is_flagged(f, "temp")]
+        files += [f for f in each.input if str(f).startswith(f"{RESULTS}/")]
         targets += [str(f) for f in files if isinstance(f, str) and "{" not in str(f)]
     return list(dict.fromkeys(targets))
 

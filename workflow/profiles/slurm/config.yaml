@@ -1,17 +1,66 @@
 # SLURM cluster via snakemake-executor-plugin-slurm.
 # Use as: snakemake --workflow-profile workflow/profiles/slurm
-# Set your account/partition with --default-resources slurm_account=... slurm_partition=...
-# or edit default-resources below.  Resources per rule (README "Running on SLURM"):
-#   light stages (linearization, H1, plots, claims): 1 CPU, 1 GB, 5 min;
-#   later sweep stages set their own in set-resources.
+#
+# Account and partition: set them in the environment, which keeps every resource below
+#   CAMLESS_SLURM_ACCOUNT=<account> CAMLESS_SLURM_PARTITION=<partition> snakemake --workflow-profile workflow/profiles/slurm
+# (unset: no -A, and the cluster's default partition, the one `sinfo` marks with '*').  There is
+# no partition every cluster has: `sinfo -s` lists yours.  Do NOT pass --default-resources on the
+# command line: it replaces the whole map below, and every rule without its own set-resources
+# entry loses its time limit and memory.  Per rule: --set-resources <rule>:slurm_partition=<p>.
+#
+# Job status: `squeue`, not `sacct`, which fails on clusters without accounting (the executor
+# would log that only at debug level and wait forever); squeue works with and without
+# accounting as long as the cluster keeps finished jobs for MinJobAge >= 3 x the first status
+# interval (6 s here; SLURM's default MinJobAge is 300 s).  Polling starts 2 s after a submission
+# and, while nothing finishes, backs off by 10 s a round (the executor's rule).
+#
+# Small jobs run together: every plot and every claims stage is one group job per kind (below),
+# so the cluster pays one job start and one Snakefile parse for many second-long scripts.
+# Resources per rule (README "Running on SLURM"): light stages 1 CPU, 1 GB, 5-10 min; the sweep
+# stages set their own in set-resources.
 executor: slurm
 jobs: 100
 rerun-incomplete: true
 rerun-triggers: [mtime, params, input, code]
 latency-wait: 60
 retries: 1
+slurm-status-command: squeue
+slurm-init-seconds-before-status-checks: 2
+seconds-between-status-checks: 2
+max-status-checks-per-second: 2
+# Small jobs in groups: one SLURM job runs all plots (and one all claims stages) once their
+# inputs exist.  A strand's new plot or claims rule joins by a line here; rules not named run
+# as jobs of their own, which is correct, only slower.
+groups:
+  plot_actuator_h1: plots
+  plot_volterra_3_1: plots
+  plot_volterra_3_5: plots
+  plot_volterra_3_6: plots
+  plot_volterra_3_7: plots
+  plot_volterra_3_8: plots
+  plot_engine_calibration: plots
+  plot_engine_eta_sweep: plots
+  plot_engine_intake_timing: plots
+  plot_engine_exhaust_timing: plots
+  plot_engine_intake_sync: plots
+  claims_actuator: claims
+  claims_volterra: claims
+  claims_engine: claims
+  claims: claims
+group-components:
+  plots: 100
+  claims: 100
+# A group job is as wide as 2 CPUs: its jobs run in layers of at most 2 at a time (its time limit
+# is the sum of the layers'), instead of asking for the sum of its jobs' CPUs, which no node
+# may have.  `local`: the limit applies to each submission, not to the whole run.
+resources:
+  cpus_per_task: 2
+set-resource-scopes:
+  cpus_per_task: local
 default-resources:
-  slurm_partition: "main"
+  # evaluated per job; empty = not passed to sbatch (see the head of this file)
+  slurm_account: "__import__('os').environ.get('CAMLESS_SLURM_ACCOUNT', '')"
+  slurm_partition: "__import__('os').environ.get('CAMLESS_SLURM_PARTITION', '')"
   runtime: 10
   mem_mb: 1000
   cpus_per_task: 1
