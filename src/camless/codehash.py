@@ -31,6 +31,14 @@ def _module_file(src_root: Path, dotted: str) -> Path | None:
 
 def _imports(path: Path, dotted: str | None) -> set[str]:
     """Dotted names of ``camless`` modules imported by the file (absolute and relative)."""
+    stat = path.stat()
+    return set(_parsed_imports(path, dotted, stat.st_mtime_ns, stat.st_size))
+
+
+@cache
+def _parsed_imports(path: Path, dotted: str | None, mtime_ns: int, size: int) -> frozenset[str]:
+    """:func:`_imports` of one version of a file: each module is parsed once per process
+    (the Snakefile hashes ~30 rules whose closures share most modules)."""
     tree = ast.parse(path.read_text(), filename=str(path))
     is_pkg = path.name == "__init__.py"
     names: set[str] = set()
@@ -47,7 +55,7 @@ def _imports(path: Path, dotted: str | None) -> set[str]:
                 mod = node.module or ""
             names.add(mod)
             names.update(f"{mod}.{a.name}" for a in node.names)  # submodule imports
-    return {n for n in names if n == PACKAGE or n.startswith(PACKAGE + ".")}
+    return frozenset(n for n in names if n == PACKAGE or n.startswith(PACKAGE + "."))
 
 
 @cache
