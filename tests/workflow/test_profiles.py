@@ -17,6 +17,11 @@ def _run(*args, env=None):
                           timeout=300, env=env)
 
 
+def _rule_names():
+    """Rule names of ``snakemake --list-rules`` (each line: name, then its docstring)."""
+    return {ln.split()[0] for ln in _run("--list-rules").stdout.splitlines() if ln.strip()}
+
+
 def test_lint_is_clean():
     proc = _run("--lint")
     assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -51,15 +56,19 @@ def test_slurm_profile_survives_clusters_without_accounting():
         "## Running on SLURM")[1].split("```")[1], "README must not replace default-resources"
     assert profile["resources"]["cpus_per_task"] <= 2
     assert profile["set-resource-scopes"]["cpus_per_task"] == "local"
-    rules = set(_run("--list-rules").stdout.split())
+    rules = _rule_names()
     assert set(profile["groups"]) <= rules
+    small = {r for r in rules if r.startswith(("plot_", "claims"))}
+    assert not small - set(profile["groups"]), (
+        "add these small jobs to `groups:` in workflow/profiles/slurm/config.yaml "
+        f"(plots: plots, claims: claims): {sorted(small - set(profile['groups']))}")
 
 
 def test_slurm_resources_name_existing_rules():
     import yaml
 
     profile = yaml.safe_load((REPO / "workflow/profiles/slurm/config.yaml").read_text())
-    rules = set(_run("--list-rules").stdout.split())
+    rules = _rule_names()
     assert set(profile["set-resources"]) <= rules
     for name, res in profile["set-resources"].items():
         assert res["runtime"] > 0 and res["mem_mb"] > 0, name

@@ -43,6 +43,7 @@ groups:
   plot_engine_intake_timing: plots
   plot_engine_exhaust_timing: plots
   plot_engine_intake_sync: plots
+  plot_engine_sensitivity: plots
   claims_actuator: claims
   claims_volterra: claims
   claims_engine: claims
