@@ -35,3 +35,7 @@ rule all:
     default_target: True
     input:
         default_targets(),
+
+
+# after every rule is defined: plots and claims run on the submitting host on a cluster
+run_small_stages_locally()

@@ -96,6 +96,9 @@ for call in calls:
         if key in res and f"{flag}{res[key]} " not in call:
             problems.append(f"rule {rule.group(1)}: sbatch call lacks the profile's "
                             f"{flag.strip()} {res[key]}: {call[:300]}")
+local = [c for c in calls if re.search(r"--comment rule_(plot_|claims)", c)]
+if local:
+    problems.append(f"{len(local)} plot/claims stages were submitted; they are local rules")
 if " -p main" in log:
     problems.append("an sbatch call asks for partition 'main'")
 ratio = t_slurm / max(t_local, 1.0)

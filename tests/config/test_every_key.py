@@ -146,3 +146,16 @@ def test_nan_stops_snakemake_before_any_job(tmp_path):
     assert proc.returncode != 0
     assert f"key '{_dotted(path)}': nan is not a finite number" in out, out
     assert "Job stats" not in out
+
+
+@pytest.mark.workflow
+def test_a_missing_configfile_is_named(tmp_path):
+    """Snakemake reads --configfile before the Snakefile, so the workflow cannot catch this;
+    README documents what the user sees: a traceback ending in a FileNotFoundError naming it."""
+    missing = tmp_path / "no-such-config.yaml"
+    snakemake = Path(sys.executable).with_name("snakemake")
+    proc = subprocess.run([str(snakemake), "-n", "--cores", "1", "--configfile", str(missing)],
+                          cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert f"FileNotFoundError: [Errno 2] No such file or directory: '{missing}'" in out, out

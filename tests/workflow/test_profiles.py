@@ -39,14 +39,13 @@ def test_slurm_profile_dry_run():
     assert proc.returncode == 0, out
     assert "workflow/profiles/slurm" in out and "Job stats" in out
     assert "slurm_account=proj42, slurm_partition=short, runtime=10" in out
-    assert "Group job plots" in out and "Group job claims" in out
     env.pop("CAMLESS_SLURM_PARTITION")
     out = _run("--workflow-profile", "workflow/profiles/slurm", "-n", env=env).stdout
     assert "slurm_partition=main" not in out
 
 
 def test_slurm_profile_survives_clusters_without_accounting():
-    """sacct fails without accounting: the profile polls squeue, and groups stay 2 CPUs wide."""
+    """sacct fails without accounting: the profile polls squeue; small stages stay local."""
     import yaml
 
     profile = yaml.safe_load((REPO / "workflow/profiles/slurm/config.yaml").read_text())
@@ -54,14 +53,7 @@ def test_slurm_profile_survives_clusters_without_accounting():
     assert profile["slurm-init-seconds-before-status-checks"] * 3 <= 300  # SLURM's MinJobAge
     assert "--default-resources" not in (REPO / "README.md").read_text().split(
         "## Running on SLURM")[1].split("```")[1], "README must not replace default-resources"
-    assert profile["resources"]["cpus_per_task"] <= 2
-    assert profile["set-resource-scopes"]["cpus_per_task"] == "local"
-    rules = _rule_names()
-    assert set(profile["groups"]) <= rules
-    small = {r for r in rules if r.startswith(("plot_", "claims"))}
-    assert not small - set(profile["groups"]), (
-        "add these small jobs to `groups:` in workflow/profiles/slurm/config.yaml "
-        f"(plots: plots, claims: claims): {sorted(small - set(profile['groups']))}")
+    assert profile["local-cores"] == 1  # plot_* and claims* run on the submitting host
 
 
 def test_slurm_resources_name_existing_rules():

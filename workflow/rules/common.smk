@@ -51,6 +51,18 @@ def default_targets():
     return list(dict.fromkeys(targets))
 
 
+def run_small_stages_locally():
+    """Make ``all`` and every ``plot_*`` and ``claims*`` rule local rules.
+
+    On a cluster these second-long, 1-CPU stages then run on the submitting host inside the
+    main Snakemake process, instead of each paying a batch job's start and two parses of this
+    Snakefile (the job and its step); locally nothing changes.  By name, so a new strand's plot
+    and claims rules follow without an edit.  The SLURM profile caps them with ``local-cores``.
+    """
+    small = [r.name for r in workflow.rules if r.name.startswith(("plot_", "claims"))]
+    workflow.localrules("all", *small)
+
+
 _RUN_STARTED = time.time()
 
 

@@ -14,8 +14,6 @@
 # interval (6 s here; SLURM's default MinJobAge is 300 s).  Polling starts 2 s after a submission
 # and, while nothing finishes, backs off by 10 s a round (the executor's rule).
 #
-# Small jobs run together: every plot and every claims stage is one group job per kind (below),
-# so the cluster pays one job start and one Snakefile parse for many second-long scripts.
 # Resources per rule (README "Running on SLURM"): light stages 1 CPU, 1 GB, 5-10 min; the sweep
 # stages set their own in set-resources.
 executor: slurm
@@ -28,36 +26,10 @@ slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 2
 seconds-between-status-checks: 2
 max-status-checks-per-second: 2
-# Small jobs in groups: one SLURM job runs all plots (and one all claims stages) once their
-# inputs exist.  A strand's new plot or claims rule joins by a line here; rules not named run
-# as jobs of their own, which is correct, only slower.
-groups:
-  plot_actuator_h1: plots
-  plot_volterra_3_1: plots
-  plot_volterra_3_5: plots
-  plot_volterra_3_6: plots
-  plot_volterra_3_7: plots
-  plot_volterra_3_8: plots
-  plot_engine_calibration: plots
-  plot_engine_eta_sweep: plots
-  plot_engine_intake_timing: plots
-  plot_engine_exhaust_timing: plots
-  plot_engine_intake_sync: plots
-  plot_engine_sensitivity: plots
-  claims_actuator: claims
-  claims_volterra: claims
-  claims_engine: claims
-  claims: claims
-group-components:
-  plots: 100
-  claims: 100
-# A group job is as wide as 2 CPUs: its jobs run in layers of at most 2 at a time (its time limit
-# is the sum of the layers'), instead of asking for the sum of its jobs' CPUs, which no node
-# may have.  `local`: the limit applies to each submission, not to the whole run.
-resources:
-  cpus_per_task: 2
-set-resource-scopes:
-  cpus_per_task: local
+# The second-long plot_* and claims* stages (and `all`) are local rules (Snakefile,
+# run_small_stages_locally): they run on this host in the main Snakemake process, one at a time,
+# instead of each paying a batch job's start and two parses of the Snakefile.
+local-cores: 1
 default-resources:
   # evaluated per job; empty = not passed to sbatch (see the head of this file)
   slurm_account: "__import__('os').environ.get('CAMLESS_SLURM_ACCOUNT', '')"
