@@ -78,7 +78,10 @@ def digests(results):
             for p in sorted(results.rglob("*")) if p.is_file() and not p.name.startswith(".")
             and p.suffix in {".h5", ".csv", ".png", ".html"}}
 local, slurm = digests(work / "local/results"), digests(work / "slurm/results")
-problems = [f"only in the local run: {k}" for k in sorted(local.keys() - slurm.keys())]
+problems = []
+if not local:
+    problems.append("no outputs found to compare")
+problems += [f"only in the local run: {k}" for k in sorted(local.keys() - slurm.keys())]
 problems += [f"only in the SLURM run: {k}" for k in sorted(slurm.keys() - local.keys())]
 problems += [f"differs: {k}" for k in sorted(local.keys() & slurm.keys()) if local[k] != slurm[k]]
 log = (work / "slurm.log").read_text()
@@ -96,9 +99,9 @@ for call in calls:
         if key in res and f"{flag}{res[key]} " not in call:
             problems.append(f"rule {rule.group(1)}: sbatch call lacks the profile's "
                             f"{flag.strip()} {res[key]}: {call[:300]}")
-local = [c for c in calls if re.search(r"--comment rule_(plot_|claims)", c)]
-if local:
-    problems.append(f"{len(local)} plot/claims stages were submitted; they are local rules")
+submitted_small = [c for c in calls if re.search(r"--comment rule_(plot_|claims)", c)]
+if submitted_small:
+    problems.append(f"{len(submitted_small)} plot/claims stages were submitted; they are local rules")
 if " -p main" in log:
     problems.append("an sbatch call asks for partition 'main'")
 ratio = t_slurm / max(t_local, 1.0)
