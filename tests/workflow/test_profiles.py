@@ -54,6 +54,10 @@ def test_slurm_profile_survives_clusters_without_accounting():
     assert "--default-resources" not in (REPO / "README.md").read_text().split(
         "## Running on SLURM")[1].split("```")[1], "README must not replace default-resources"
     assert profile["local-cores"] == 1  # plot_* and claims* run on the submitting host
+    # chains of short stages in group jobs no wider than a small node
+    assert set(profile["groups"]) <= _rule_names()
+    assert profile["resources"]["cpus_per_task"] <= 2
+    assert profile["set-resource-scopes"]["cpus_per_task"] == "local"
 
 
 def test_slurm_resources_name_existing_rules():

@@ -11,7 +11,7 @@
 # Job status: `squeue`, not `sacct`, which fails on clusters without accounting (the executor
 # would log that only at debug level and wait forever); squeue works with and without
 # accounting as long as the cluster keeps finished jobs for MinJobAge >= 3 x the first status
-# interval (6 s here; SLURM's default MinJobAge is 300 s).  Polling starts 2 s after a submission
+# interval (3 s here; SLURM's default MinJobAge is 300 s).  Polling starts 1 s after a submission
 # and, while nothing finishes, backs off by 10 s a round (the executor's rule).
 #
 # Resources per rule (README "Running on SLURM"): light stages 1 CPU, 1 GB, 5-10 min; the sweep
@@ -23,13 +23,32 @@ rerun-triggers: [mtime, params, input, code]
 latency-wait: 60
 retries: 1
 slurm-status-command: squeue
-slurm-init-seconds-before-status-checks: 2
+slurm-init-seconds-before-status-checks: 1
 seconds-between-status-checks: 2
 max-status-checks-per-second: 2
 # The second-long plot_* and claims* stages (and `all`) are local rules (Snakefile,
 # run_small_stages_locally): they run on this host in the main Snakemake process, one at a time,
 # instead of each paying a batch job's start and two parses of the Snakefile.
 local-cores: 1
+# Chains of short stages (each needs the previous one's output) run as one group job each: the
+# executor adds 10 s to its polling interval after every round in which nothing finished, so
+# every link of a chain submitted on its own waits up to ~12 s to be seen; inside a group job
+# the links follow each other at once.  Only chains: independent stages stay separate jobs, so a
+# larger cluster still runs them in parallel.  A group job is at most 2 CPUs wide (local scope:
+# per submission, not for the whole run).
+groups:
+  actuator_linearization: actuator_chain
+  actuator_h1: actuator_chain
+  engine_reference: engine_chain
+  engine_calibration: engine_chain
+  identification_experiment: identification_chain
+  identification_harmonics: identification_chain
+  identification_fit: identification_chain
+  identification_spectra: identification_chain
+resources:
+  cpus_per_task: 2
+set-resource-scopes:
+  cpus_per_task: local
 default-resources:
   # evaluated per job; empty = not passed to sbatch (see the head of this file)
   slurm_account: "__import__('os').environ.get('CAMLESS_SLURM_ACCOUNT', '')"
