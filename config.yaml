@@ -77,6 +77,10 @@ engine:
     # eta of (2.24) for the valve-timing studies: the thesis's optical-engine value (sec. 2.3.2,
     # "best tuned eta of 8").  The imaging strand re-estimates it.
     eta: 8.0
+    # Where the valve-timing studies (engine_study, engine_sensitivity) take eta from: "fixed"
+    # (eta above) or "imaging" (the trusted route of results/imaging/eta_calibration.h5, so the
+    # DAG runs frames -> eta -> studies).  Chosen: fixed, the thesis's value.
+    eta_source: fixed
     # Chosen: the transfer (2.24) is scaled by m2/(m2 + floor), floor = 1e-6 x initial mass, so
     # the unmixed zone empties smoothly (docs/design.md); no effect while m2 >> floor.
     unmixed_mass_floor_rel: 1.0e-6
@@ -161,13 +165,14 @@ volterra:
   # Sharpness k of the tanh switch in the smooth orifice (3.30) [1/m].  Not given in the thesis.
   # Chosen: 1000 1/m.  tanh's Taylor series converges only for k |x_s| < pi/2, and the spool
   # swings ~0.71 mm at A = 1.25 mm near resonance, so k must stay below ~2200 1/m; k >= 3000
-  # makes the order-4 series diverge (DESIGN.md).  Within that bound a larger k is closer to
+  # makes the order-4 series diverge (docs/design.md).  Within that bound a larger k is closer to
   # the original orifice (3.26); measured at 1.25 mm, N = 4: median model-vs-(tanh-)simulation
   # error of Y1 2e-5 (k=300), 4e-4 (1000), 3e-3 (2000); of Y3 1e-2, 1e-1, 4e-1.  1000 is the
   # largest value that keeps every harmonic up to 4 within ~12 % (median).
   k_tanh_per_m: 1000.0
   # Truncation order N of (3.37) and of the Volterra series; the thesis computes "up to the
-  # fourth order" (sec. 3.3.2) and Fig. 3.6 shows harmonics 0..4.
+  # fourth order" (sec. 3.3.2) and Fig. 3.6 shows harmonics 0..4.  The GFRFs of Fig. 3.5 use
+  # it; the spectra start at it and go up to spectra.max_order per tone.
   order: 4
   gfrf:
     # Figs. 3.5b/c: H2 and an H3 slice on [-100, 100] Hz per axis (1 Hz spacing).
@@ -188,10 +193,21 @@ volterra:
     n_frequencies: 100
     amplitudes_mm: [0.50, 1.25, 1.75]
     report_amplitude_mm: 1.25
-    # Chosen: a tone is summed only if orders N+1 and N+2 are at most half the size of orders
-    # N-1 and N (then the neglected tail is about as large as the last order kept).  At
-    # 1.25 mm the largest ratio is 0.42 (near 30 Hz); at 0.50 mm 0.07.
-    max_tail_ratio: 0.5
+    # Truncation order per tone (issue 12 item 2): the spectra are summed to the smallest N in
+    # order..max_order at which the a-posteriori error estimate of every harmonic 0..order is
+    # within target_relative_error (docs/artifacts.md); a harmonic no N brings there is drawn
+    # hollow with its estimate.  Chosen: max_order 16 because at 1.25 mm the slowest harmonic
+    # (Y4 at 27-31 Hz, same-parity terms shrinking by ~0.6 per two orders) needs N ~ 16 to be
+    # within 5 % of the smooth-orifice simulation; the Taylor expansion goes to max_order + 4
+    # for the estimate.  Target 5 %: the issue's.
+    max_order: 16
+    target_relative_error: 0.05
+    # Chosen: the order-N sum is reported only if the tail ratio (docs/artifacts.md: each order's
+    # root-sum-square over its harmonics against the one two below) stays below 0.7 at every
+    # n = order..N: the orders up to N + 2 are seen to shrink.  At 1.25 mm the largest ratio at
+    # the orders used is 0.61 (29-31 Hz), a series that converges geometrically and whose
+    # estimate bounds the simulated error; 0.7 keeps the estimate's factor 1/(1 - ratio) <= 3.3.
+    max_tail_ratio: 0.7
   sweep:
     # Simulated orifices: the smooth (3.30) plant the series expands (convergence evidence)
     # and the original (3.26) the thesis simulated (Figs. 3.1, 3.6).
@@ -227,6 +243,127 @@ volterra:
     # Chosen: the stage fails if any slope is further than this from its predicted power.
     max_slope_deviation: 0.05
 
+imaging:
+  # Chapter 2 imaging, sec. 2.3.2, eqs. (2.29)-(2.32), Figs. 2.8-2.11: IR frames -> median
+  # filter + K-means (2.30) -> N(theta), in-situ Planck fit (2.32) -> eta by two routes.
+  # Where the frames come from: "synthetic" (rendered from the two-zone model at a known true
+  # eta; the truth is stored apart) or "user" (your frames, imaging.user; README).
+  source: synthetic
+  user:
+    # An HDF5 stack (.h5) or a CSV manifest (.csv: file,crank_angle_cad,cycle per row, image
+    # paths relative to the manifest); README "Bring your own frames" gives the format.
+    path: ""
+    # CSV manifest only: mask images (nonzero = inside the window / excluded).
+    window_mask: ""
+    exclusion_mask: ""
+  synthetic:
+    seed: 20
+    # True eta of the rendered engine.  Chosen: the thesis's calibrated value (sec. 2.3.2).
+    true_eta: 8.0
+    # Sec. 2.3.2: "At 30, 40, 50, 60, and 70 CAD, images are taken ten times in consecutive
+    # cycles".
+    angles_cad: [30.0, 40.0, 50.0, 60.0, 70.0]
+    n_cycles: 10
+    # Chosen: gas-free frames (motored cycles) per angle for the area route's background map.
+    n_background_cycles: 2
+    # Size: 320 x 240 pixels (the speed target's frame); 0.3 mm per pixel fits the 58 mm window
+    # (193 px) with a piston margin.
+    width_px: 320
+    height_px: 240
+    pixel_mm: 0.3
+    layout:
+      # Chosen (the thesis shows the arcs, Fig. 2.8, not their positions): a four-valve head
+      # with the valves of Table 2.1 (34 / 30 mm) inside the 86 mm bore, intake on top,
+      # exhaust below, central spark plug (M14: 7 mm radius, 9 mm excluded, sec. 2.3.2).
+      intake_centers_mm: [[-19.0, 17.0], [19.0, 17.0]]
+      exhaust_centers_mm: [[-16.0, -19.0], [16.0, -19.0]]
+      spark_center_mm: [0.0, 0.0]
+      spark_radius_mm: 7.0
+      exclusion_radius_mm: 9.0
+    scene:
+      # Background parts (sec. 2.3.2: "controlled at relatively lower temperature by the
+      # engine coolant"): head and intake valves at the wall temperature of Table 2.1; exhaust
+      # valves Chosen 50 K hotter; the spark plug hot (Chosen 750 K: "excessively high image
+      # output around the spark plug"); piston at the wall temperature (sec. 2.3.2).
+      T_head_K: 400.0
+      T_intake_valve_K: 400.0
+      T_exhaust_valve_K: 450.0
+      T_spark_K: 750.0
+      T_piston_K: 400.0
+      # Sec. 2.3.2: background "soot emissivity ... very high (~1)"; Chosen 0.95; piston
+      # crown 0.9; sapphire window 0.88 in 3-5 um.
+      eps_background: 0.95
+      eps_piston: 0.9
+      tau_window: 0.88
+      # Unmixed-zone soot: 0.5 dense ("constant soot emissivity of 0.5", sec. 2.3.2, [61]),
+      # Chosen 0.2 sparse over 60 % of the zone (Fig. 2.8 shows both), 1.5 mm transition.
+      eps_dense: 0.5
+      eps_sparse: 0.2
+      dense_fraction: 0.4
+      soot_transition_mm: 1.5
+      # Chosen: 6 mm correlation length of the chaotic structure, a bias of one standard
+      # deviation towards the intake side (the charge enters there), turned over in 200 CAD.
+      structure_length_mm: 6.0
+      intake_bias: 1.0
+      turnover_cad: 200.0
+      # Thickness of the mixing front [mm]: 0 = sharp (issue: tested at 0 and 1 mm).
+      front_mm: 0.0
+      # Chosen: 3 % relative cycle-to-cycle scatter of the mixed-zone area about V1/V.
+      cycle_scatter_rel: 0.03
+    camera:
+      # Chosen: a cooled InSb mid-wave camera, 3-5 um, photon detector (kappa ~ lambda),
+      # 14 bit, full scale at a 800 K blackbody, 2e5 e- full well (shot noise); stripe
+      # (row/column), read noise; fixed hot/dead pixels; Beer-Lambert ambient gap (20 mm +
+      # piston travel, 400 mm attenuation length: tau_amb falls ~7 % from 30 to 70 CAD).
+      band_um: [3.0, 5.0]
+      detector: photon
+      saturation_T_K: 800.0
+      bits: 14
+      full_well_e: 200000.0
+      read_noise_counts: 2.0
+      row_noise_counts: 1.5
+      col_noise_counts: 0.5
+      hot_pixel_fraction: 0.0005
+      dead_pixel_fraction: 0.0005
+      gap_mm: 20.0
+      attenuation_length_mm: 400.0
+  processing:
+    # Sec. 2.3.2: median filter (Chosen 5 px: removes hot/dead pixels and specks below ~1 mm).
+    median_px: 5
+    # beta of (2.30) (not given).  Chosen 0.99: the intensity term leads, the position term
+    # (distance in window radii) keeps clusters compact without cutting the zones.
+    beta: 0.99
+    max_iterations: 100
+    # Chosen decision "a mixed zone exists": >= 1 % of the scored pixels darker than 3 x the
+    # piston (the transparent mixed zone shows the 400 K head; residual soot is >= 6 x brighter).
+    mixed_max_ratio: 3.0
+    mixed_min_fraction: 0.01
+    piston_margin_px: 3
+  calibration:
+    # Sec. 2.3.2: soot emissivity 0.5, so U~_gas,1 = U~_1 / 2; Chosen 0.3 and 0.7 as the
+    # systematic variants of the temperature route.
+    soot_emissivity: 0.5
+    soot_emissivity_range: [0.3, 0.7]
+    # (2.32) fitted to two temperatures (T_2 before inflow, piston at 400 K) identifies two
+    # parameters; Chosen A3 = 1 (the monochromatic Planck form).
+    A3: 1.0
+    T_piston_K: 400.0
+    eta_step: 0.05
+    # Chosen: partial-pixel mixture fractions within 3 px of the front, local levels over 7 px.
+    front_band_px: 3
+    level_radius_px: 7
+    min_frames: 2
+    # Chosen: statistical intervals of 2 standard errors (~95 %), before the systematic part.
+    interval_sigma: 2.0
+    # Chosen: the area route with partial-pixel fractions (docs/design.md: the mixed zone's gas
+    # gives only ~0.1-1 % of its pixels' signal here, so the temperature route reads the head).
+    trusted_route: area_partial
+  peers:
+    # Issue item 8: scikit-image SLIC superpixels then K-means of their mean intensities.
+    slic_n_segments: 400
+    slic_compactness: 0.05
+    # Size: SLIC (~0.1 s a frame) runs on the first cycles only, every angle.
+    slic_cycles: 2
 identification:
   # Experimental Wiener / Hammerstein GFRFs, thesis section 3.4 (eqs. 3.48-3.78, Table 3.2).
   # The plant is the `actuator:` section's; the GFRF figures use the `volterra.gfrf` grid so that
@@ -311,3 +448,88 @@ identification:
     # benchmark: ~3 % on a 150 Hz pole at 1 % noise, removed by a Gauss-Newton polish on
     # (3.75)); at our measured noise (~2e-4 of |Y1|) the bias is far below the model error.
     polish: false
+
+control:
+  # Internal-model tracking control of the actuator, thesis chapter 4 (eqs. 4.1-4.33).  Plant:
+  # the inner-loop-stabilized actuator of the `actuator:` section (input r - x_peq, output
+  # x_p - x_peq), orifice sharpness from `volterra.k_tanh_per_m`.
+  # Design model: `analytic` (linearization of (3.31)-(3.36)) or `identified` (c1 G(s) of the
+  # identification strand's Wiener model, sec. 3.4, as the thesis designs on the identified
+  # model).  Chosen: identified (3 poles; the ~1 kHz hydraulic mode is not in it, and every
+  # design is still judged stable on the plant's own linearization and on both nonlinear
+  # plants).  `analytic` is the fallback that needs no identification run.
+  design_model: identified
+  # Orifice of the "simulation" plant.  Chosen: the original orifice (3.26), the physical
+  # dynamics (3.23)-(3.26) the thesis simulates (sec. 3.3.2); the smooth orifice (3.30) with
+  # k = 1000 1/m is much less nonlinear at these spool excursions (k x_s ~ 0.15) and is used by
+  # the error-GFRF stage, whose H1..H3 describe it.  `tanh` is allowed here too.
+  orifice: sharp
+  # Controller sample rate: 10 kHz (chosen; the thesis's xPC target rate is not given).
+  sample_rate_Hz: 10000.0
+  # RK4 steps of the plant per control sample, per orifice.  Chosen: 2 (20 kHz) for the smooth
+  # orifice (20 steps per period of the ~1 kHz hydraulic mode); 4 (40 kHz) for the sharp one:
+  # its kink costs RK4 order at each spool crossing, but the 15 s nonstationary max / RMS error
+  # at 40 kHz agree with 160 kHz to 2e-7 relative (measured; 20 kHz: 6e-7).
+  plant_substeps:
+    tanh: 2
+    sharp: 4
+  reference:
+    # (4.28) r = gamma_0 + gamma_1 cos(theta + psi_1).  Chosen: gamma_0 = 2 mm = x_peq (the
+    # "positive offset" of Fig. 4.3 about which the valve swings) and gamma_1 = 1 mm: the piston
+    # stays in 1..3 mm, the plant input stays near 1 mm, inside the valid region (the 1.75 mm
+    # tones near resonance of Fig. 3.7 leave it); psi_1 = -pi/2 so that r(0) = x_peq (no step).
+    offset_mm: 2.0
+    amplitude_mm: 1.0
+    phase_rad: -1.5707963267948966
+    # Sec. 4.3.3: omega_1 fixed at 10 Hz.  Chosen: 5 s run, errors judged after 1 s (the
+    # internal-model poles decay at 20 1/s: e^-20 of the transient is left).
+    stationary: {f_start_Hz: 10.0, rate_Hz_per_s: 0.0, duration_s: 5.0, evaluate_after_s: 1.0}
+    # Sec. 4.4.2: omega_1 rises linearly from 5 to 20 Hz at 1 Hz/s (15 s).  Chosen: errors
+    # judged after 3 s: the designed decay is 15 1/s, but on the experiment plant the
+    # high-order loop's start-up transient lasts to ~3 s (0.14 mm at 2-3 s, against 0.03 mm
+    # later); judged after 2 s the experiment's reduction would read 21 % instead of ~80 %.
+    nonstationary: {f_start_Hz: 5.0, rate_Hz_per_s: 1.0, duration_s: 15.0, evaluate_after_s: 3.0}
+  stabilizer:
+    # Pole placement (sec. 4.3.3): the design model's poles stay, each internal-model pole
+    # j k w moves to -im_decay + j k w.  Chosen: 20 1/s (IM transients settle in ~0.25 s); the
+    # observer's poles get real parts <= -200 1/s.  Reductions depend on these (report them).
+    im_decay_per_s: 20.0
+    observer_decay_per_s: 200.0
+  # Order N of the high-order internal models (4.26)/(4.33): harmonics 0..N.  Chosen: 4, the
+  # Volterra order of chapter 3.
+  high_order_N: 4
+  # Sweep N = 1..order_sweep_n_max for the claim "the reduction grows with N" (simulation).
+  order_sweep_n_max: 6
+  scheduling:
+    # LMI gain scheduling (sec. 4.4.1): grid of speeds over the nonstationary range.
+    # Chosen: 7 points (2.5 Hz apart), decay rate 15 1/s (below the 31 1/s of the lightly damped
+    # hydraulic mode), 4 check speeds inside each interval, bound 0.5 x 15 1/s.
+    n_grid: 7
+    sigma_per_s: 15.0
+    n_between: 4
+    check_fraction: 0.5
+  repetitive:
+    # (4.27) for the 10 Hz reference (L = 1000 samples).  Chosen: K_r = 0.5, zero-phase
+    # binomial Q with a 100 Hz cutoff (peaks at 0..40 Hz shrink with frequency, Fig. 4.3).
+    gain: 0.5
+    q_cutoff_Hz: 100.0
+  analysis:
+    # Frequency grid of margins and |F1| (4.21): up to just below Nyquist (size).
+    f_max_Hz: 4990.0
+    n_frequencies: 20000
+    # Bode plot of Fig. 4.3 (size; 0.01 Hz resolves the RC peaks).
+    bode_f_max_Hz: 50.0
+    bode_n_frequencies: 5001
+  spectra:
+    # DFT/STFT axes of Figs. 4.4-4.9.  STFT (4.11): Gaussian window a(t) = exp(-t^2/(2 s^2)),
+    # chosen s = 0.1 s (frequency resolution ~1.6 Hz, while omega_1 moves 0.1 Hz within s).
+    # Window centres: n_stft_times evenly inside [evaluate_after_s + 4 s, duration - 4 s] (s =
+    # stft_width_s; 4 s = 0.4 s).
+    f_max_Hz: 100.0
+    stft_width_s: 0.1
+    n_stft_times: 4
+    n_stft_frequencies: 401
+  error_gfrf:
+    # Predicted error spectrum (4.16)-(4.17) from F1..F3 (4.21)-(4.24) at harmonics 0..4.
+    order: 3
+    n_harmonics: 4

@@ -69,6 +69,21 @@ BAD = [
                                            "x_peq_mm < 3.98"]),
     ("actuator.h1.f_min_Hz", 200.0, ["actuator.h1.f_min_Hz", "actuator.h1.f_max_Hz"]),
     ("actuator.table", "data/actuator/nonexistent.csv", ["actuator.table", "does not exist"]),
+    # imaging (sec. 2.3.2)
+    ("imaging.source", "camera", ["imaging.source", "synthetic", "user"]),
+    ("imaging.synthetic.n_cycles", 1, ["imaging.synthetic.n_cycles", ">= 2"]),
+    ("imaging.synthetic.n_cycles", 500, ["imaging.synthetic.n_cycles", "<= 100"]),
+    ("imaging.processing.beta", 1.5, ["imaging.processing.beta", "<= 1"]),
+    ("imaging.processing.median_px", 7, ["imaging.processing.median_px", "3", "5"]),
+    ("imaging.calibration.trusted_route", "best", ["imaging.calibration.trusted_route",
+                                                   "area_partial"]),
+    ("imaging.user.path", "frames.tif", ["imaging.user.path", "h5|csv"]),
+    ("imaging.synthetic.scene.front", 1.0, ["unknown key 'imaging.synthetic.scene.front'"]),
+    ("imaging.synthetic.true_eta", 40.0, ["imaging.synthetic.true_eta", "eta sweep"]),
+    ("imaging.synthetic.scene.eps_sparse", 0.7, ["eps_sparse", "smaller emissivity"]),
+    ("imaging.source", "user", ["imaging.user.path", "no frames file"]),
+    ("imaging.synthetic.n_cycles", 100, ["imaging.synthetic", "pixels in all"]),
+    ("engine.twozone.eta_source", "images", ["engine.twozone.eta_source", "fixed", "imaging"]),
     # identification strand
     ("identification.records.source", "prototype", ["identification.records.source",
                                                     "synthetic"]),
@@ -86,6 +101,18 @@ BAD = [
     ("identification.experiment.sensor.sample_rate_Hz", 1000.0,
      ["identification.experiment.sensor.sample_rate_Hz", "aliases"]),
     ("identification.fit.max_degree", 13, ["identification.fit.max_degree", "<= 12"]),
+    # control strand
+    ("control.design_model", "fitted", ["control.design_model", "analytic"]),
+    ("control.high_order_N", 0, ["control.high_order_N", ">= 1"]),
+    ("control.scheduling.sigma_per_s", 100.0, ["control.scheduling.sigma_per_s", "<= 30"]),
+    ("control.reference.stationary.evaluate_after_s", 9.0,
+     ["control.reference.stationary.evaluate_after_s", "before the end"]),
+    ("control.reference.amplitude_mm", 2.0, ["control.reference.offset_mm", "seat"]),
+    ("control.reference.stationary.rate_Hz_per_s", 1.0,
+     ["control.reference.stationary.rate_Hz_per_s", "must be 0"]),
+    ("control.analysis.f_max_Hz", 6000.0, ["control.analysis.f_max_Hz", "Nyquist"]),
+    ("control.reference.stationary.f_start_Hz", 7.0, ["control.sample_rate_Hz",
+                                                      "whole number of samples"]),
 ]
 
 

@@ -19,6 +19,14 @@ ENG_LIFTS_MM, ENG_RAMPS_CAD = sensitivity_axes(ENG["sensitivity"])
 ENG_LIFT_BATCHES = list(range(len(ENG_LIFTS_MM)))
 
 
+# The eta calibration is an input of the studies when they take eta from imaging.
+ENG_ETA_INPUT = (
+    {"eta_calibration": f"{RESULTS}/imaging/eta_calibration.h5"}
+    if ENG["twozone"]["eta_source"] == "imaging"
+    else {}
+)
+
+
 wildcard_constraints:
     study="|".join(ENG_STUDIES),
     batch=r"\d+",
@@ -145,6 +153,7 @@ rule engine_study:
     message:
         "Engine: valve-timing study {wildcards.study} (sec. 2.4)"
     input:
+        **ENG_ETA_INPUT,
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:
@@ -199,6 +208,7 @@ rule engine_sensitivity:
     message:
         "Engine: lift-profile sensitivity, batch {wildcards.batch} (one maximum lift, all ramps)"
     input:
+        **ENG_ETA_INPUT,
         table=ENG["table"],
         calibration=rules.engine_calibration.output[0],
     output:

@@ -99,9 +99,32 @@ set-resources:
   engine_sensitivity:
     runtime: 15
     mem_mb: 1000
+  # Imaging strand: the synthetic frames (frames, truth and rendering buffers) and the peer
+  # segmentations (SLIC ~0.1 s a frame); every other imaging rule fits the defaults.
+  imaging_frames:
+    runtime: 10
+    mem_mb: 1000
+  imaging_peers:
+    runtime: 10
+    mem_mb: 1000
   # Identification strand: the 300-tone RK4 records (2 numba threads, ~10 MB of samples); the
   # other identification rules fit the defaults.
   identification_experiment:
     runtime: 10
     mem_mb: 1000
     cpus_per_task: 2
+  # Control strand: the design stage solves the LMIs (Clarabel, ~5 s) and RC/margin grids; each
+  # closed-loop run is < 1 s of numba but holds 15 s x 10 kHz traces; the order sweep re-designs
+  # and runs N = 1..6 (~30 s); the error-GFRF stage runs two smooth-orifice loops.
+  control_designs:
+    runtime: 10
+    mem_mb: 2000
+  control_run:
+    runtime: 10
+    mem_mb: 2000
+  control_order_sweep:
+    runtime: 15
+    mem_mb: 2000
+  control_error_gfrf:
+    runtime: 10
+    mem_mb: 1000
