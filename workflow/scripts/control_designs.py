@@ -12,7 +12,13 @@ import numpy as np
 from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, write_artifact
 from camless.control.cases import DESIGNS, design, design_model, plant_linear
-from camless.control.design import DesignError, analyse, controller_data, margins
+from camless.control.design import (
+    DesignError,
+    analyse,
+    closed_loop_eigenvalues,
+    controller_data,
+    margins,
+)
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -43,6 +49,12 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
             if not sgi < 1:
                 raise DesignError(f"repetitive: small-gain index {sgi:.4g} >= 1 on the plant's "
                                   "linearization: stability not shown")
+            # sampled-data loop with the RC's state-space realization (L + m + n_M states)
+            ev = closed_loop_eigenvalues(ctrl, None, Phi_p, Gam_p, C_p)
+            rho = float(np.max(np.abs(ev)))
+            if not rho < 1.0:
+                raise DesignError(f"repetitive: sampled-data closed loop unstable (spectral "
+                                  f"radius {rho:.9f}) although the small-gain index is {sgi:.4g}")
             with np.errstate(divide="ignore"):
                 L = ctrl.frequency_response(f) * Gt
                 mg = margins(f, L)
@@ -56,6 +68,10 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                 "rc/zeros_cancelled": Data(ctrl.zeros_cancelled, "1", "ZOH zeros cancelled"),
                 "analysis/small_gain_index": Data(sgi, "1",
                                                   "max |Q (1 - K_r M G)| (< 1: stable)"),
+                "analysis/eigenvalues": Data(ev[np.argsort(-np.abs(ev))][None, :], "1",
+                                             "discrete closed-loop eigenvalues [1, i] "
+                                             "(RC realized in state space)"),
+                "analysis/spectral_radius": Data([rho], "1", "max |z|"),
                 "analysis/gain_margin_db": Data([mg.gain_margin_db], "dB", "gain margin"),
                 "analysis/phase_margin_deg": Data([mg.phase_margin_deg], "deg", "phase margin"),
                 "analysis/peak_f1": Data([mg.peak_f1], "1", "max |F1| (4.21)"),
@@ -65,9 +81,10 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                 "analysis/f": Data(f, "Hz", "margin grid"),
                 "analysis/F1": Data((1 / (1 + L))[None, :], "1", "F1 (4.21) on the grid"),
             }
-            log.info("repetitive: L = %d, m = %d, delta = %d, small gain %.3f, GM %.2f dB, PM "
-                     "%.1f deg, peak |F1| %.3f", ctrl.period_samples, ctrl.q_order, ctrl.delta,
-                     sgi, mg.gain_margin_db, mg.phase_margin_deg, mg.peak_f1)
+            log.info("repetitive: L = %d, m = %d, delta = %d, small gain %.3f, %d closed-loop "
+                     "states, spectral radius %.7f (rho^L = %.4f), GM %.2f dB, PM %.1f deg, peak "
+                     "|F1| %.3f", ctrl.period_samples, ctrl.q_order, ctrl.delta, sgi, ev.size, rho,
+                     rho**ctrl.period_samples, mg.gain_margin_db, mg.phase_margin_deg, mg.peak_f1)
         else:
             res = analyse(ctrl, Phi_p, Gam_p, C_p, f)
             data = controller_data(ctrl)

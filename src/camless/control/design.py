@@ -187,11 +187,15 @@ def pole_placement_design(model: DesignModel, internal_model: InternalModel, ome
 def closed_loop_eigenvalues(ctrl: Controller, omega: float, Phi_p: np.ndarray,
                             Gamma_p: np.ndarray, C_p: np.ndarray) -> np.ndarray:
     """Eigenvalues of the sampled-data loop: plant ``(Phi_p, Gamma_p, C_p)`` (ZOH, mm units)
-    with the frozen controller at ``omega``, unity feedback ``e = r - y``."""
-    Ac, Bc, Cc, _ = ctrl.matrices(omega)
+    with the frozen controller at ``omega``, unity feedback ``e = r - y``.
+
+    ``ctrl`` is anything with ``matrices(omega) -> (A_c, B_c, C_c, D_c)``: a :class:`Controller`
+    or a :class:`camless.control.repetitive.RepetitiveController` (whose ``D_c`` may be nonzero).
+    """
+    Ac, Bc, Cc, Dc = ctrl.matrices(omega)
     n, m = Phi_p.shape[0], Ac.shape[0]
     A = np.zeros((n + m, n + m))
-    A[:n, :n] = Phi_p
+    A[:n, :n] = Phi_p - Gamma_p @ Dc @ C_p
     A[:n, n:] = Gamma_p @ Cc
     A[n:, :n] = -Bc @ C_p
     A[n:, n:] = Ac

@@ -12,9 +12,15 @@ binomial filter ``((z + 2 + z^-1) / 4)^m``, ``m`` set by the -6 dB cutoff.
 With ``Q = 1`` the controller has infinite gain at every harmonic of ``1/(L dt)``; with the
 low-pass ``Q`` the peaks shrink with frequency (Fig. 4.3).  Because the inner-loop plant ``G`` is
 stable, the loop is stable if ``max_theta |Q (1 - K_r M G_true)| < 1`` (small gain on the
-delay-line loop), evaluated against the plant the controller is judged on.  Only the frequency
-response is formed; the controller is analysed, not simulated (its ~10^3 delay states are not
-part of the compiled loop).
+delay-line loop), evaluated against the plant the controller is judged on.
+
+:meth:`RepetitiveController.matrices` realizes (4.27) as a discrete state-space system (a shift
+register of ``L + m`` past values of the delay-line signal ``w = e + Q z^-L w``, the binomial FIR
+taps of ``Q``, and the causal ``M_c = z^-(delta - m) M`` from its polynomials), so that the
+sampled-data loop's eigenvalues follow from :func:`camless.control.design.closed_loop_eigenvalues`
+like those of the other designs.  The realization is built from the poles/zeros and the first
+Markov parameter, independently of the transfer-function evaluation
+:meth:`RepetitiveController.frequency_response` it must agree with.
 """
 
 from __future__ import annotations
@@ -23,6 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import eig
+from scipy.signal import tf2ss
+from scipy.stats import binom
 
 from camless.control.design_model import DesignModel
 
@@ -103,6 +111,66 @@ class RepetitiveController:
         z = self._z(f_hz)
         qz = self.q(f_hz) * z ** (-self.period_samples)
         return self.gain * self.m(f_hz) * qz / (1.0 - qz)
+
+    def m_causal_tf(self) -> tuple[np.ndarray, np.ndarray]:
+        """``M_c(z) = z^-(delta - m) M(z)`` as ``(num, den)`` in descending powers of ``z``.
+
+        With ``G(z) = g prod_i (z - z_i) / det(zI - Phi)`` (``g = C Phi^(r-1) Gamma``, ``r`` the
+        relative degree), ``M = det(zI - Phi) prod_u (z^-1 - conj z_u) / (g prod_a (z - z_a)
+        prod_u |1 - z_u|^2)``; ``num`` and ``den`` have equal degree ``n + n_u`` (biproper).
+        """
+        n = self.Phi.shape[0]
+        zu, za = self.zeros_reflected, self.zeros_cancelled
+        r = n - zu.size - za.size
+        g = float((self.C @ np.linalg.matrix_power(self.Phi, r - 1) @ self.Gamma)[0, 0])
+        num = np.poly(self.Phi).astype(complex)
+        for z0 in zu:
+            num = np.convolve(num, [-np.conj(z0), 1.0])  # 1 - conj(z_u) z
+        den = g * np.prod(np.abs(1.0 - zu) ** 2) * np.atleast_1d(np.poly(za)).astype(complex)
+        den = np.concatenate([den, np.zeros(self.delta - self.q_order + zu.size)])
+        if np.max(np.abs(num.imag)) > 1e-9 * np.max(np.abs(num)) or \
+                np.max(np.abs(den.imag)) > 1e-9 * np.max(np.abs(den)):
+            raise ValueError("M_c: zeros not closed under conjugation")
+        return num.real, den.real
+
+    def matrices(self, omega: float | None = None) -> tuple[np.ndarray, ...]:
+        """Discrete realization ``(A_c, B_c, C_c, D_c)`` of (4.27) from ``e`` [mm] to ``u`` [mm].
+
+        State ``[w_{k-1}, ..., w_{k-L-m}, x_M]``: the delay line's signal ``w = e + Q z^-L w``
+        (``Q z^-L = z^-(L-m) (1 + z^-1)^(2m) / 4^m``, causal) and the states of ``M_c``;
+        ``u = K_r M_c Q_c z^-(L - delta) w`` with ``Q_c = (1 + z^-1)^(2m) / 4^m``.  ``omega`` is
+        ignored (time invariant; the signature matches
+        :meth:`camless.control.design.Controller.matrices`).
+        """
+        L, m, d = self.period_samples, self.q_order, self.delta
+        if L - m < 1:
+            raise ValueError(f"RC realization needs L - m >= 1, got L = {L}, m = {m}")
+        q = binom.pmf(np.arange(2 * m + 1), 2 * m, 0.5)  # (1 + z^-1)^(2m) / 4^m, no overflow
+        N = L + m  # register length: largest lag of w is L - m + 2m
+        h_v = np.zeros(N)
+        h_v[L - m - 1:L + m] = q  # w_k = e_k + h_v . X_k (lags L-m .. L+m)
+        c_r = np.zeros(N)  # r_k = Q_c z^-(L-delta) w: lags L-delta .. L-delta+2m
+        d_r = 0.0
+        for j, qj in enumerate(q):
+            lag = L - d + j
+            if lag == 0:
+                d_r = qj
+            else:
+                c_r[lag - 1] += qj
+        c_r = c_r + d_r * h_v  # r_k = c_r . X_k + d_r e_k
+        a, b, c, dm = tf2ss(*self.m_causal_tf())
+        nm = a.shape[0]
+        A = np.zeros((N + nm, N + nm))
+        A[1:N, :N - 1] = np.eye(N - 1)
+        A[0, :N] = h_v
+        A[N:, :N] = np.outer(b[:, 0], c_r)
+        A[N:, N:] = a
+        B = np.zeros((N + nm, 1))
+        B[0, 0] = 1.0
+        B[N:, 0] = b[:, 0] * d_r
+        Cc = self.gain * np.concatenate([dm[0, 0] * c_r, c[0]])[None, :]
+        D = np.array([[self.gain * dm[0, 0] * d_r]])
+        return A, B, Cc, D
 
     def small_gain_index(self, f_hz, g_true) -> float:
         """``max |Q (1 - K_r M G_true)|``; below 1 proves closed-loop stability."""
