@@ -3,6 +3,7 @@
 import numpy as np
 from matplotlib.figure import Figure
 
+from camless.plots import layout_problems
 from camless.plots.engine import (
     plot_calibration,
     plot_eta_sweep,
@@ -18,14 +19,16 @@ def test_figures_build():
                                                    "exhaust_2"], sig, sig, sig,
                            {"ref": "r", "fitted": "f", "initial": "i"}, (-200.0, 200.0))
     assert isinstance(fig, Figure) and len(fig.axes) == 4
+    assert layout_problems(fig) == []
     T = np.vstack([np.full(50, 300.0), np.full(50, np.nan)])
-    assert isinstance(plot_eta_sweep(th, np.array([0.0, 8.0]), np.array([0.0, 0.05]), T, T,
-                                     (20.0, 190.0)), Figure)
+    fig = plot_eta_sweep(th, np.array([0.0, 8.0]), np.array([0.0, 0.05]), T, T, (20.0, 190.0))
+    assert isinstance(fig, Figure) and layout_problems(fig) == []
     arr = np.ones((2, 50))
     fig = plot_valve_study(th, ["a", "b"], ["intake_1", "exhaust_1"], np.zeros((2, 2, 50)),
                            arr, arr, arr * 300, arr * 600, np.array([0.05, 0.1]), "t",
                            (20.0, 200.0))
     assert len(fig.axes) == 6
+    assert layout_problems(fig) == []
     holds = np.array([[[1.0, 0.0], [np.nan, 1.0]]])
-    assert isinstance(plot_sensitivity(np.array([6.0, 8.0]), np.array([20.0, 30.0]), ["c"],
-                                       holds), Figure)
+    fig = plot_sensitivity(np.array([6.0, 8.0]), np.array([20.0, 30.0]), ["c"], holds)
+    assert isinstance(fig, Figure) and layout_problems(fig) == []

@@ -1,8 +1,10 @@
 """The Volterra figures build from arrays (data in, Figure out)."""
 
 import numpy as np
+import pytest
 from matplotlib.figure import Figure
 
+from camless.plots import layout_problems
 from camless.plots import volterra as plots
 
 
@@ -30,3 +32,17 @@ def test_every_figure_builds_from_arrays(actuator):
                                       [("A", -2e-4, 3e-4, 2.2e6, 2.9e6)]))
     for fig in figs:
         assert isinstance(fig, Figure) and fig.axes
+    for fig in figs[:-1]:
+        assert layout_problems(fig) == []
+
+
+@pytest.mark.xfail(strict=True, reason="Fig. 3.8's title is clipped at the right edge "
+                   "(issue #7 item 3); remove this mark with the fix")
+def test_fig_3_8_fits_the_canvas(actuator):
+    xs = np.linspace(-1e-3, 1e-3, 21)
+    pc = np.linspace(0.2e6, 3.4e6, 15)
+    X, P = np.meshgrid(xs, pc - actuator.eq.p_ceq, indexing="ij")
+    fig = plots.fig_3_8_orifice(xs, pc, actuator.flow(X, P),
+                                actuator.with_orifice("sharp").flow(X, P), actuator.eq.p_ceq,
+                                [("A", -2e-4, 3e-4, 2.2e6, 2.9e6)])
+    assert layout_problems(fig) == []

@@ -4,6 +4,6 @@ Physics modules never import this package.  Each submodule covers one strand and
 non-interactive Agg backend through :func:`new_figure`.
 """
 
-from camless.plots._style import new_figure, save_figure
+from camless.plots._style import layout_problems, new_figure, save_figure
 
-__all__ = ["new_figure", "save_figure"]
+__all__ = ["layout_problems", "new_figure", "save_figure"]
