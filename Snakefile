@@ -17,9 +17,11 @@ include: "workflow/rules/actuator.smk"
 include: "workflow/rules/actuator_volterra.smk"
 include: "workflow/rules/engine.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/report.smk"  # last: reads every strand's figures
 
 
 rule all:
+    """Every figure, table and claim of the reproduction, and the coverage page (the default target)"""
     default_target: True
     input:
         ALL_TARGETS,

@@ -58,7 +58,7 @@ def smoke(tmp_path_factory):
 def test_smoke_outputs_and_report(smoke):
     results = smoke / "results"
     for rel in ("actuator/linearization.h5", "actuator/h1.h5", "actuator/fig_3_5a_h1.png",
-                "claims.csv", "claims.html", "claims.h5"):
+                "claims.csv", "claims.html", "claims.h5", "coverage.html", "coverage.csv"):
         assert (results / rel).is_file(), rel
     h1 = read_artifact(results / "actuator/h1.h5", stage="actuator_h1", require=["f", "H1"])
     assert h1["f"].size == 199  # config/smoke.yaml size, not the full grid
@@ -75,6 +75,24 @@ def test_smoke_outputs_and_report(smoke):
     html = (results / "report.html").read_text()
     assert "fig_3_5a_h1.png" in html and "claims.csv" in html and "claims.html" in html
     assert "Reproduces" in html  # figure captions name the thesis figure
+    assert "coverage.html" in html
+
+
+def test_coverage_lists_every_thesis_figure_with_its_status(smoke):
+    import csv
+
+    from camless.coverage import FIGURE_STATUSES, NOT_BUILT, load_thesis_figures
+
+    with open(smoke / "results/coverage.csv", newline="") as fh:
+        rows = {r["item"]: r for r in csv.DictReader(fh) if r["type"] == "figure"}
+    thesis = load_thesis_figures(smoke / "data/coverage/thesis_figures.csv")
+    assert list(rows) == [f"Fig. {f.figure}" for f in thesis]
+    assert all(r["status"] in FIGURE_STATUSES for r in rows.values())
+    produced = {p.name.split("_")[1] + "." + p.name.split("_")[2]
+                for p in (smoke / "results").glob("*/fig_[0-9]*_*.png")}
+    for fig, row in rows.items():
+        assert (row["status"] != NOT_BUILT) == (fig[len("Fig. "):] in produced
+                                                or row["status"] == "not reproduced"), row
 
 
 def test_rerun_is_byte_identical(smoke):

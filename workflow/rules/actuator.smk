@@ -5,6 +5,7 @@ ACT = config["actuator"]
 
 
 rule actuator_linearization:
+    """Equilibrium at x_peq and linearization A1, B0, C1 of the stabilized actuator (eqs. 3.31-3.36, Table 3.1)"""
     message:
         "Actuator: equilibrium and linearization A1, B0, C1 at x_peq (eqs. 3.31-3.36)"
     input:
@@ -25,6 +26,7 @@ rule actuator_linearization:
 
 
 rule actuator_h1:
+    """First-order GFRF H1(jw) of the linearized actuator over the configured band (eq. 3.44)"""
     message:
         "Actuator: first-order GFRF H1(jw) over {ACT[h1][f_min_Hz]}-{ACT[h1][f_max_Hz]} Hz (eq. 3.44)"
     input:
@@ -45,6 +47,7 @@ rule actuator_h1:
 
 
 rule plot_actuator_h1:
+    """Fig. 3.5(a): magnitude and phase of H1 with its resonance marked"""
     message:
         "Actuator: Fig. 3.5a (|H1|)"
     input:
@@ -69,6 +72,7 @@ rule plot_actuator_h1:
 
 
 rule claims_actuator:
+    """The actuator strand's thesis claims (the H1 resonance) from its artifacts"""
     message:
         "Actuator: thesis claims from the artifacts"
     input:

@@ -26,6 +26,7 @@ VOL_SWEEP = f"{RESULTS}/actuator/sweep/{{orifice}}_A{{amp}}mm.h5"
 
 
 rule volterra_gfrf:
+    """Taylor coefficients (3.37), Carleman bilinearization and GFRFs H1-H3 (3.44)-(3.47) by harmonic probing, checked against the literal formula"""
     message:
         "Volterra: Taylor coefficients (3.37) and GFRFs H1, H2, H3 (3.44)-(3.47), N = {VOL[order]}"
     input:
@@ -49,6 +50,7 @@ rule volterra_gfrf:
 
 
 rule volterra_spectra:
+    """Harmonic output spectra of the Volterra model (3.10)-(3.11) at every input amplitude, with the withheld (non-convergent) tones"""
     message:
         "Volterra: harmonic output spectra (3.10)-(3.11) for A = {VOL[spectra][amplitudes_mm]} mm"
     input:
@@ -72,6 +74,7 @@ rule volterra_spectra:
 
 
 rule volterra_sweep:
+    """Steady-state sine sweep of the nonlinear actuator (3.31)-(3.33), one orifice and amplitude: the simulation the Volterra spectra are checked against"""
     message:
         "Volterra: steady-state sine sweep, {wildcards.orifice} orifice, A = {wildcards.amp} mm"
     input:
@@ -98,6 +101,7 @@ rule volterra_sweep:
 
 
 rule volterra_errors:
+    """Volterra-model-vs-simulation error per harmonic and series order at the report amplitude"""
     message:
         "Volterra: model-vs-simulation error per harmonic and order at A = {VOL_REPORT_AMP} mm"
     input:
@@ -126,6 +130,7 @@ rule volterra_errors:
 
 
 rule volterra_convergence:
+    """Truncation error of the Volterra series against input amplitude (order-N tail ratios); fails where the series cannot be summed"""
     message:
         "Volterra: truncation error against amplitude at A = {VOL[convergence][amplitudes_mm]} mm"
     input:
@@ -177,6 +182,7 @@ _VOL_FIG_SUB = {"3.1": "Analytic spectra", "3.5": "Analytic GFRFs", "3.6": "Anal
 for _fig, _name in _VOL_FIG_NAMES.items():
 
     rule:
+        """One figure of the Volterra strand (Figs. 3.1, 3.5-3.8) from its artifacts"""
         name:
             f"plot_volterra_{_fig.replace('.', '_')}"
         message:
@@ -206,6 +212,7 @@ for _fig, _name in _VOL_FIG_NAMES.items():
 
 
 rule claims_volterra:
+    """The Volterra strand's thesis claims of sec. 3.3.2 (peaks, harmonics, amplitude dependence) from its artifacts"""
     message:
         "Volterra: thesis claims of sec. 3.3.2 from the artifacts"
     input:

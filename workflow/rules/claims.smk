@@ -3,6 +3,7 @@
 
 
 rule claims:
+    """Claims table: every strand's thesis claims beside the values its claims stage computed, with verdicts (CSV, HTML, HDF5)"""
     message:
         "Claims table: the thesis's numbers beside the pipeline's"
     input:

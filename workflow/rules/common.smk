@@ -3,6 +3,7 @@
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
+from snakemake.io import is_flagged
 
 from camless.codehash import code_sha256
 from camless.config_checks import cross_checks
@@ -41,3 +42,17 @@ def log_path(strand, name):
 
 def bench_path(strand, name):
     return f"{RESULTS}/benchmarks/{strand}/{name}.tsv"
+
+
+def report_caption(target):
+    """The caption (a path relative to the repository) that the producer of ``target``
+    gives it in ``report(..., caption=...)``; the coverage page reads it."""
+    for producer in workflow.rules:
+        for out in producer.output:
+            if is_flagged(out, "report") and out.match(str(target)):
+                caption = out.flags["report"].caption
+                if caption is None:
+                    break
+                path = Path(caption.get_path_or_uri(secret_free=True))
+                return path.relative_to(ROOT).as_posix()
+    raise WorkflowError(f"{target}: no rule gives this figure a report() caption")

@@ -23,6 +23,7 @@ wildcard_constraints:
 
 
 rule engine_reference:
+    """Cantera reference engine (GT-Power stand-in, sec. 2.3.1): variable- and constant-property air through real-gas nozzles"""
     message:
         "Engine: Cantera reference engine, variable- and constant-property air (sec. 2.3.1)"
     input:
@@ -43,6 +44,7 @@ rule engine_reference:
 
 
 rule engine_calibration:
+    """Least-squares fit of the discharge coefficient C_d and Woschni's alpha to the reference on p, T, m (sec. 2.3.1, Fig. 2.5)"""
     message:
         "Engine: least-squares fit of C_d and alpha to the reference on p, T, m (Fig. 2.5)"
     input:
@@ -65,6 +67,7 @@ rule engine_calibration:
 
 
 rule plot_engine_calibration:
+    """Fig. 2.5: valve profiles, in-cylinder p, T, m of the reference, the initial and the calibrated model"""
     message:
         "Engine: Fig. 2.5 (calibration)"
     input:
@@ -89,6 +92,7 @@ rule plot_engine_calibration:
 
 
 rule engine_eta_sweep:
+    """Two-zone charge mixing model (2.14)-(2.28) over the mixing rates eta: zonal temperatures and mixing degrees (Fig. 2.6)"""
     message:
         "Engine: two-zone model for eta in {ENG[eta_sweep][etas]} (Fig. 2.6, eq. 2.24)"
     input:
@@ -110,6 +114,7 @@ rule engine_eta_sweep:
 
 
 rule plot_engine_eta_sweep:
+    """Fig. 2.6: mixed- and unmixed-zone temperatures by mixing degree"""
     message:
         "Engine: Fig. 2.6 (zonal temperatures by mixing degree)"
     input:
@@ -134,6 +139,7 @@ rule plot_engine_eta_sweep:
 
 
 rule engine_study:
+    """One valve-timing study of sec. 2.4 (intake/exhaust shift, synchronous vs asynchronous intake) with the calibrated two-zone model"""
     message:
         "Engine: valve-timing study {wildcards.study} (sec. 2.4)"
     input:
@@ -158,6 +164,7 @@ rule engine_study:
 for _study, (_fig, _title) in ENG_FIGURES.items():
 
     rule:
+        """One valve-timing figure of sec. 2.4 (Figs. 2.12-2.14): profiles, zonal masses and temperatures"""
         name:
             f"plot_engine_{_study}"
         message:
@@ -185,6 +192,7 @@ for _study, (_fig, _title) in ENG_FIGURES.items():
 
 
 rule engine_sensitivity:
+    """Lift-profile sensitivity: every sec. 2.4 conclusion for one maximum lift and every ramp length (a batch of the grid)"""
     message:
         "Engine: lift-profile sensitivity, batch {wildcards.batch} (one maximum lift, all ramps)"
     input:
@@ -208,6 +216,7 @@ rule engine_sensitivity:
 
 
 rule engine_sensitivity_table:
+    """Which sec. 2.4 conclusions survive the lift profile the thesis does not give: table (CSV) and map"""
     message:
         "Engine: sensitivity table of the sec. 2.4 conclusions over the lift profile"
     input:
@@ -239,6 +248,7 @@ rule engine_sensitivity_table:
 
 
 rule claims_engine:
+    """The engine strand's thesis claims (calibration, mixing degree, valve-timing conclusions) from its artifacts"""
     message:
         "Engine: thesis claims from the artifacts"
     input:
