@@ -4,8 +4,14 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.camless-installed
 CORES  ?= 2
+# the profile whose config the report is built with (ci: the smoke workflow's results)
+REPORT_PROFILE ?= default
+REPORT ?= results/report.html
+# snakefmt --check fails `make lint` only with SNAKEFMT_STRICT=1, until the rule files have had
+# their formatting pass (the lead formats them after merging the strands)
+SNAKEFMT_STRICT ?= 0
 
-.PHONY: install reproduce report test test-all smoke bench lint clean
+.PHONY: install reproduce report report-check test test-all smoke bench lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -22,11 +28,18 @@ reproduce: $(STAMP)
 	@echo "report: results/report.html   claims: results/claims.csv"
 
 report: $(STAMP)
-	$(BIN)/snakemake --report results/report.html
+	$(BIN)/snakemake --workflow-profile workflow/profiles/$(REPORT_PROFILE) --report $(REPORT)
+
+## The report as a reader meets it: headless Chromium opens every section, figure and table
+## view of $(REPORT) and fails on a missing image, an empty view or a JavaScript error.
+## Needs Debian's chromium (apt-get install chromium) and a built report (make report).
+report-check: $(STAMP)
+	$(BIN)/python -m camless.report_check $(REPORT)
 
 ## Test suite (fast tests + the smoke workflow on a temporary copy of the repo).
 test: $(STAMP)
 	$(BIN)/python -m pytest -m "not slow"
+	@echo "make test: the report in a browser is not checked here (it needs chromium and a built report): run make report-check"
 
 ## Everything, slow tests included.
 test-all: $(STAMP)
@@ -42,6 +55,9 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check src workflow tests benchmarks
 	$(BIN)/snakemake --lint
+	@$(BIN)/snakefmt --check Snakefile workflow/rules || { \
+	  if [ "$(SNAKEFMT_STRICT)" = 1 ]; then exit 1; fi; \
+	  echo "make lint: snakefmt would reformat the rule files above; tolerated until their formatting pass (SNAKEFMT_STRICT=1 makes it fail)"; }
 
 clean:
 	rm -rf results .snakemake

@@ -327,6 +327,8 @@ def _counts(rows: Sequence[Mapping[str, str]], statuses: Sequence[str]) -> str:
 
 
 def _table(rows: Sequence[Mapping[str, str]], columns: Sequence[str]) -> str:
+    if not rows:
+        return "<p><i>none</i></p>"
     head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
     body = "".join(
         f'<tr style="background:{_STYLE.get(r["status"], "#fff")}">'
@@ -336,9 +338,15 @@ def _table(rows: Sequence[Mapping[str, str]], columns: Sequence[str]) -> str:
 
 
 def write_html(figures: Sequence[Mapping[str, str]], claims: Sequence[Mapping[str, str]],
-               path: str | os.PathLike) -> Path:
+               path: str | os.PathLike, csv_path: str | os.PathLike | None = None) -> Path:
     """The coverage page for the report: headline counts, then the figures, then the claims
-    (reproductions first, the claims that hold but do not count apart)."""
+    (reproductions first, the claims that hold but do not count apart); with ``csv_path``, a
+    download link of that CSV (:func:`write_csv`)."""
+    from camless.report_html import csv_download_link
+
+    link = ""
+    if csv_path is not None:
+        link = f"<p>{csv_download_link(Path(csv_path).read_text(), Path(csv_path).name)}</p>"
     counted = [c for c in claims if c["status"] == REPRODUCED]
     apart = [c for c in claims if c["status"] == HOLDS_NOT_COUNTED]
     failed = [c for c in claims if c["status"] in (NOT_REPRODUCED, NOT_COMPUTED)]
@@ -359,7 +367,7 @@ def write_html(figures: Sequence[Mapping[str, str]], claims: Sequence[Mapping[st
         "<code>fig_&lt;chapter&gt;_&lt;number&gt;[panel]_&lt;slug&gt;.png</code>, their "
         "captions' <i>Matches the thesis</i> / <i>Differs from the thesis</i> paragraphs, the "
         "claims table, and the thesis's list of figures (data/coverage/thesis_figures.csv).</p>"
-        "<h3>Figures</h3>" + _table(figures, FIGURE_COLUMNS)
+        + link + "<h3>Figures</h3>" + _table(figures, FIGURE_COLUMNS)
         + "<h3>Claims counted as reproductions</h3>" + _table(counted, CLAIM_COLUMNS)
         + "<h3>Claims that hold but are not counted (by construction, structural)</h3>"
         + _table(apart, CLAIM_COLUMNS)

@@ -4,9 +4,65 @@
 # their captions and the claims table (camless.coverage).  Included last: every strand has
 # appended its figures to ALL_TARGETS by now, so a new strand's figures appear without an edit.
 
+import os as _os
 import re as _re
 
 from camless.coverage import caption_references, config_value
+
+# CSV tables in the report.  The report shows PNG, HTML and PDF results in place but offers any
+# other file only as a data: URL opened in a new tab, which Chromium leaves blank (the "eye icon
+# shows nothing").  So every CSV a rule flags with report() is shown as an HTML table instead
+# (camless.report_html): a generated rule report_table_<name> renders it with the CSV's caption,
+# category and subcategory, and the CSV itself leaves the report (the page links it for
+# download).  A rule that already flags an HTML page beside its CSV (claims) keeps that page.
+REPORT_TABLES = {}  # csv path -> (rule name, html path, report flag of the csv)
+for _producer in list(workflow.rules):
+    _htmls = [o for o in _producer.output if is_flagged(o, "report") and str(o).endswith(".html")]
+    for _out in _producer.output:
+        if not (is_flagged(_out, "report") and str(_out).endswith(".csv")):
+            continue
+        if _out.contains_wildcard():
+            raise WorkflowError(f"rule {_producer.name}: report CSV {_out} has wildcards; "
+                                "report.smk renders only fixed paths as table views")
+        if not _htmls:
+            _stem = str(_out)[: -len(".csv")]
+            REPORT_TABLES[str(_out)] = (
+                _re.sub(r"\W+", "_", f"report_table_{_stem[len(RESULTS) + 1 :]}"),
+                f"{_stem}_table.html",
+                _out.flags["report"],
+            )
+        del _out.flags["report"]
+
+for _csv, (_name, _html, _flag) in REPORT_TABLES.items():
+
+    rule:
+        """HTML table view of a CSV result, for the report (camless.report_html)"""
+        name:
+            _name
+        message:
+            f"Report: table view of {_csv}"
+        input:
+            csv=_csv,
+        output:
+            report(
+                _html,
+                caption=_os.path.relpath(_flag.caption.get_path_or_uri(secret_free=True),
+                                         ROOT / "workflow/rules"),
+                category=_flag.category,
+                subcategory=_flag.subcategory,
+            ),
+        params:
+            code=code_hash("report_table.py"),
+        log:
+            log_path("report", f"table_{Path(_csv).stem}"),
+        benchmark:
+            bench_path("report", f"table_{Path(_csv).stem}")
+        conda:
+            "../envs/camless.yaml"
+        script:
+            "../scripts/report_table.py"
+
+    ALL_TARGETS.append(_html)
 
 # thesis figures by their names (fig_<digit>...); camless.coverage checks the names strictly
 COVERAGE_FIGURES = sorted({str(t) for t in ALL_TARGETS
@@ -33,11 +89,7 @@ rule coverage:
             caption="../report/coverage.rst",
             category="Coverage",
         ),
-        csv=report(
-            f"{RESULTS}/coverage.csv",
-            caption="../report/coverage.rst",
-            category="Coverage",
-        ),
+        csv=f"{RESULTS}/coverage.csv",
     params:
         figure_captions=dict(zip(COVERAGE_FIGURES, COVERAGE_CAPTIONS, strict=True)),
         caption_values=COVERAGE_VALUES,

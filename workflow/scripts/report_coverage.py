@@ -30,5 +30,5 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                  f" ({row['files']})" if row["files"] else "")
     for row in claims:
         log.info("claim %s: %s (kind %s)", row["claim"], row["status"], row["kind"])
-    write_html(figures, claims, snakemake.output.html)
     write_csv(figures, claims, snakemake.output.csv)
+    write_html(figures, claims, snakemake.output.html, snakemake.output.csv)
