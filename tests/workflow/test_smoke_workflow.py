@@ -1,8 +1,10 @@
-"""The smoke workflow end to end on a temporary copy of the repository.
+"""The smoke workflow on a temporary copy of the repository.
 
 Runs the DAG with the CI profile (config/smoke.yaml: reduced sizes, 2 cores), builds the report,
-checks that a forced rerun gives byte-identical artifacts, and that editing one library module
-reruns exactly the rules whose scripts import it.
+checks that a forced rerun gives byte-identical artifacts, that editing one library module
+reruns exactly the rules whose scripts import it, and that changing one setting reruns exactly
+the stages that read it, with a short reason.  Each step is announced on the terminal (these
+tests take minutes).
 """
 
 import hashlib
@@ -24,6 +26,13 @@ IGNORE = shutil.ignore_patterns(".venv", ".git", "results", ".snakemake", "__pyc
 pytestmark = pytest.mark.workflow
 
 
+def _say(request, message):
+    """Announce a step on the terminal, past pytest's output capture."""
+    reporter = request.config.pluginmanager.getplugin("terminalreporter")
+    if reporter is not None:
+        reporter.write_line(f"[smoke] {message}")
+
+
 def _run(workdir, *args, timeout=600):
     proc = subprocess.run([SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True,
                           timeout=timeout)
@@ -32,9 +41,10 @@ def _run(workdir, *args, timeout=600):
     return proc.stdout + proc.stderr
 
 
-def _planned_jobs(workdir):
+def _planned_jobs(workdir, out=None):
     """Rule names in the job-stats table of a dry run (empty if nothing to do)."""
-    out = _run(workdir, "-n", "--workflow-profile", "workflow/profiles/ci")
+    if out is None:
+        out = _run(workdir, "-n", "--workflow-profile", "workflow/profiles/ci")
     if "Nothing to be done" in out:
         return set()
     table = out.split("Job stats:")[1].split("total")[0]
@@ -48,14 +58,16 @@ def _digests(results):
 
 
 @pytest.fixture(scope="module")
-def smoke(tmp_path_factory):
+def smoke(tmp_path_factory, request):
     work = tmp_path_factory.mktemp("smoke") / "repo"
     shutil.copytree(REPO, work, ignore=IGNORE)
+    _say(request, f"running the smoke workflow in {work} (a few minutes on 2 cores)")
     _run(work, "--workflow-profile", "workflow/profiles/ci")
+    _say(request, "smoke workflow done")
     return work
 
 
-def test_smoke_outputs_and_report(smoke):
+def test_smoke_outputs_and_report(smoke, request):
     results = smoke / "results"
     for rel in ("actuator/linearization.h5", "actuator/h1.h5", "actuator/fig_3_5a_h1.png",
                 "claims.csv", "claims.html", "claims.h5", "coverage.html", "coverage.csv"):
@@ -70,6 +82,7 @@ def test_smoke_outputs_and_report(smoke):
     for log in ("actuator/linearization.log", "actuator/h1.log"):
         assert "finished" in (results / "logs" / log).read_text()
     assert (results / "benchmarks/actuator/h1.tsv").is_file()
+    _say(request, "building the report")
     _run(smoke, "--workflow-profile", "workflow/profiles/ci", "--report",
          "results/report.html")
     html = (results / "report.html").read_text()
@@ -95,18 +108,21 @@ def test_coverage_lists_every_thesis_figure_with_its_status(smoke):
                                                 or row["status"] == "not reproduced"), row
 
 
-def test_rerun_is_byte_identical(smoke):
+def test_rerun_is_byte_identical(smoke, request):
+    _say(request, "forced rerun of every stage, for byte-identical artifacts")
     before = _digests(smoke / "results")
     _run(smoke, "--workflow-profile", "workflow/profiles/ci", "--forceall")
     assert _digests(smoke / "results") == before
 
 
 @pytest.mark.parametrize(("module", "expected"), [
-    ("camless/plots/actuator.py", {"plot_actuator_h1"}),
-    ("camless/claims.py", {"claims"}),
-    ("camless/actuator/claims.py", {"claims_actuator", "claims"}),
+    # the coverage page reads every figure and the claims table
+    ("camless/plots/actuator.py", {"plot_actuator_h1", "coverage"}),
+    ("camless/claims.py", {"claims", "coverage"}),
+    ("camless/actuator/claims.py", {"claims_actuator", "claims", "coverage"}),
 ])
-def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected):
+def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected, request):
+    _say(request, f"dry run after editing {module}")
     assert _planned_jobs(smoke) == set(), "the smoke run should be complete"
     assert _planned_after_edit(smoke, module) == expected
     assert _planned_jobs(smoke) == set()
@@ -116,12 +132,33 @@ def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected):
     ("camless/actuator/equilibrium.py", {"actuator_linearization", "actuator_h1"}, ("engine",)),
     ("camless/engine/twozone.py", set(), ("actuator", "volterra")),
 ])
-def test_editing_one_strand_leaves_the_other_alone(smoke, module, must, untouched):
+def test_editing_one_strand_leaves_the_other_alone(smoke, module, must, untouched, request):
     if not (smoke / "src" / module).is_file():
         pytest.skip(f"{module} not in this tree")
+    _say(request, f"dry run after editing {module}")
     planned = _planned_after_edit(smoke, module)
     assert planned and must <= planned
     assert not {r for r in planned if any(word in r for word in untouched)}, planned
+
+
+def test_a_changed_setting_reruns_exactly_its_stages_with_a_short_reason(smoke, request):
+    """Settings reach the rules as params digests (camless.params_digest): one changed value
+    reruns exactly the stages that read it, and the reason line stays short."""
+    config = smoke / "config/smoke.yaml"
+    original = config.read_text()
+    assert original.count("n_frequencies: 199") == 1  # actuator.h1.n_frequencies
+    _say(request, "dry run after changing actuator.h1.n_frequencies")
+    try:
+        config.write_text(original.replace("n_frequencies: 199", "n_frequencies: 201"))
+        out = _run(smoke, "-n", "--workflow-profile", "workflow/profiles/ci")
+    finally:
+        config.write_text(original)
+    assert _planned_jobs(smoke, out) == {"actuator_h1", "plot_actuator_h1", "claims_actuator",
+                                         "claims", "coverage"}
+    reasons = [ln for ln in out.splitlines() if "Params have changed" in ln]
+    assert reasons, out
+    assert all(len(ln) < 300 for ln in reasons), max(reasons, key=len)
+    assert "<science sha256:" in reasons[0]
 
 
 def _planned_after_edit(work, module):

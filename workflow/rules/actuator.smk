@@ -13,7 +13,7 @@ rule actuator_linearization:
     output:
         f"{RESULTS}/actuator/linearization.h5",
     params:
-        science={"inner_loop": ACT["inner_loop"]},
+        science=digest({"inner_loop": ACT["inner_loop"]}),
         code=code_hash("actuator_linearization.py"),
     log:
         log_path("actuator", "linearization"),
@@ -34,7 +34,7 @@ rule actuator_h1:
     output:
         f"{RESULTS}/actuator/h1.h5",
     params:
-        science={"h1": ACT["h1"]},
+        science=digest({"h1": ACT["h1"]}),
         code=code_hash("actuator_h1.py"),
     log:
         log_path("actuator", "h1"),

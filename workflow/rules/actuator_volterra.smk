@@ -34,10 +34,10 @@ rule volterra_gfrf:
     output:
         f"{RESULTS}/actuator/volterra_gfrf.h5",
     params:
-        science={
+        science=digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": {**pick(VOL, "k_tanh_per_m", "order", "gfrf"), "spectra": VOL_GRID},
-        },
+        }),
         code=code_hash("volterra_gfrf.py"),
     log:
         log_path("actuator", "volterra_gfrf"),
@@ -58,10 +58,10 @@ rule volterra_spectra:
     output:
         f"{RESULTS}/actuator/volterra_spectra.h5",
     params:
-        science={
+        science=digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": pick(VOL, "k_tanh_per_m", "order", "spectra"),
-        },
+        }),
         code=code_hash("volterra_spectra.py"),
     log:
         log_path("actuator", "volterra_spectra"),
@@ -82,12 +82,12 @@ rule volterra_sweep:
     output:
         VOL_SWEEP,
     params:
-        science=lambda wc: {
+        science=lambda wc: digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": {**pick(VOL, "k_tanh_per_m", "sweep"), "spectra": VOL_GRID},
             "orifice": wc.orifice,
             "amplitude_mm": float(wc.amp),
-        },
+        }),
         code=code_hash("volterra_sweep.py"),
     log:
         log_path("actuator", "volterra_sweep_{orifice}_A{amp}mm"),
@@ -116,8 +116,8 @@ rule volterra_errors:
             subcategory="Analytic spectra",
         ),
     params:
-        science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
-                 "orifices": VOL_ORIFICES},
+        science=digest({"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
+                 "orifices": VOL_ORIFICES}),
         code=code_hash("volterra_errors.py"),
     log:
         log_path("actuator", "volterra_errors"),
@@ -144,10 +144,10 @@ rule volterra_convergence:
             subcategory="Analytic spectra",
         ),
     params:
-        science={
+        science=digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": pick(VOL, "k_tanh_per_m", "order", "convergence"),
-        },
+        }),
         code=code_hash("volterra_convergence.py"),
     log:
         log_path("actuator", "volterra_convergence"),
@@ -198,8 +198,8 @@ for _fig, _name in _VOL_FIG_NAMES.items():
             ),
         params:
             figure=_fig,
-            science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
-                     "inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]},
+            science=digest({"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
+                     "inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]}),
             code=code_hash("plot_volterra.py"),
         log:
             log_path("actuator", f"plot_volterra_{_fig.replace('.', '_')}"),
@@ -223,7 +223,7 @@ rule claims_volterra:
     output:
         f"{RESULTS}/volterra/claims.h5",
     params:
-        science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]},
+        science=digest({"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]}),
         code=code_hash("claims_volterra.py"),
     log:
         log_path("volterra", "claims"),

@@ -6,6 +6,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.io import is_flagged
 
 from camless.codehash import code_sha256
+from camless.params_digest import digest  # noqa: F401  (rules: params science=digest({...}))
 from camless.config_checks import cross_checks
 from camless.configcheck import ConfigError, load_schema, validate_config
 

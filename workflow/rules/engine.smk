@@ -31,7 +31,7 @@ rule engine_reference:
     output:
         f"{RESULTS}/engine/reference.h5",
     params:
-        science={"model": ENG_MODEL, "reference": ENG["reference"]},
+        science=digest({"model": ENG_MODEL, "reference": ENG["reference"]}),
         code=code_hash("engine_reference.py"),
     log:
         log_path("engine", "reference"),
@@ -53,8 +53,8 @@ rule engine_calibration:
     output:
         f"{RESULTS}/engine/calibration.h5",
     params:
-        science={"model": ENG_MODEL, "reference": ENG["reference"],
-                 "calibration": ENG["calibration"]},
+        science=digest({"model": ENG_MODEL, "reference": ENG["reference"],
+                 "calibration": ENG["calibration"]}),
         code=code_hash("engine_calibration.py"),
     log:
         log_path("engine", "calibration"),
@@ -101,7 +101,7 @@ rule engine_eta_sweep:
     output:
         f"{RESULTS}/engine/eta_sweep.h5",
     params:
-        science={"model": ENG_MODEL, "eta_sweep": ENG["eta_sweep"]},
+        science=digest({"model": ENG_MODEL, "eta_sweep": ENG["eta_sweep"]}),
         code=code_hash("engine_eta_sweep.py"),
     log:
         log_path("engine", "eta_sweep"),
@@ -148,8 +148,8 @@ rule engine_study:
     output:
         f"{RESULTS}/engine/study_{{study}}.h5",
     params:
-        science=lambda w: {"model": ENG_MODEL, "study": w.study,
-                           "cases": ENG["studies"][w.study]["cases"]},
+        science=lambda w: digest({"model": ENG_MODEL, "study": w.study,
+                           "cases": ENG["studies"][w.study]["cases"]}),
         code=code_hash("engine_study.py"),
     log:
         log_path("engine", "study_{study}"),
@@ -201,9 +201,9 @@ rule engine_sensitivity:
     output:
         f"{RESULTS}/engine/sensitivity/lift_{{batch}}.h5",
     params:
-        science=lambda w: {"model": ENG_MODEL, "studies": ENG["studies"],
+        science=lambda w: digest({"model": ENG_MODEL, "studies": ENG["studies"],
                            "max_lift_mm": ENG_LIFTS_MM[int(w.batch)],
-                           "ramp_cad": ENG_RAMPS_CAD},
+                           "ramp_cad": ENG_RAMPS_CAD}),
         code=code_hash("engine_sensitivity.py"),
     log:
         log_path("engine", "sensitivity_{batch}"),

@@ -91,8 +91,9 @@ rule coverage:
         ),
         csv=f"{RESULTS}/coverage.csv",
     params:
-        figure_captions=dict(zip(COVERAGE_FIGURES, COVERAGE_CAPTIONS, strict=True)),
-        caption_values=COVERAGE_VALUES,
+        figure_captions=digest(dict(zip(COVERAGE_FIGURES, COVERAGE_CAPTIONS, strict=True)),
+                               "figure_captions"),
+        caption_values=digest(COVERAGE_VALUES, "caption_values"),
         code=code_hash("report_coverage.py"),
     log:
         log_path("report", "coverage"),

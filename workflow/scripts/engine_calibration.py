@@ -46,6 +46,14 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     for fit in fits[1:]:
         log.info("window %s CAD: Cd = %.5f, alpha = %.5f, rms misfit %s", fit.window_cad,
                  fit.Cd, fit.alpha, fit.rms_rel)
+    spread = {name: (min(vals), max(vals), std) for name, vals, std in (
+        ("Cd", [f.Cd for f in fits], cal.Cd_std), ("alpha", [f.alpha for f in fits],
+                                                   cal.alpha_std))}
+    for name, (lo, hi, std) in spread.items():
+        # the refit spread is the honest uncertainty; say so where the standard error hides it
+        (log.warning if hi - lo > std else log.info)(
+            "refit spread of %s over %d windows: %.5f to %.5f (%.2g), Gauss-Newton standard "
+            "error %.2g", name, len(fits), lo, hi, hi - lo, std)
     fitted = simulate_single_zone(model.with_(Cd=cal.Cd, alpha=cal.alpha), theta, opts,
                                   case="calibrated")
     initial = simulate_single_zone(model.with_(Cd=cal.initial_guess[0],
