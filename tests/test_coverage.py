@@ -156,3 +156,9 @@ def test_pages_are_written(tmp_path):
     lines = write_csv(figs, claims, tmp_path / "c.csv").read_text().splitlines()
     assert lines[0] == "item,type,status,thesis_ref,kind,detail"
     assert len(lines) == 1 + len(THESIS) + 1
+
+
+def test_the_counted_kinds_are_the_claims_tables():
+    from camless import claims, coverage
+
+    assert coverage.COUNTED_KINDS == claims.COUNTED_KINDS

@@ -1,5 +1,6 @@
-"""camless.plots.layout_problems finds blank canvases and text that does not fit, and every
-public figure function of camless.plots is held to it by a test that renders it."""
+"""camless.plots.layout_problems on tick labels and view limits (its other cases are in
+test_style.py), and every public figure function of camless.plots is held to it by a test that
+renders it."""
 
 import ast
 import importlib
@@ -22,37 +23,6 @@ def _plotted():
     ax.set(title="a title", xlabel="x [s]", ylabel="y [m]")
     ax.legend()
     return fig, ax
-
-
-def test_a_tidy_figure_has_no_problems():
-    fig, _ = _plotted()
-    assert layout_problems(fig) == []
-
-
-def test_a_blank_canvas_is_reported():
-    assert layout_problems(Figure()) == [
-        "blank canvas: every pixel has the background colour"]
-
-
-def test_an_empty_axes_is_reported():
-    fig, (ax1, ax2) = new_figure(1, 2)
-    ax1.plot([0, 1])
-    problems = layout_problems(fig)
-    assert problems == ["axes 1: nothing drawn in it"]
-
-
-def test_a_title_wider_than_the_canvas_is_reported_with_its_text():
-    fig, ax = _plotted()
-    ax.set_title("a very long title " * 12)
-    (problem,) = layout_problems(fig)
-    assert problem.startswith("text 'a very long title") and "left by" in problem
-
-
-def test_figure_text_past_the_right_edge_is_reported():
-    fig, _ = _plotted()
-    fig.text(0.97, 0.5, "sticking out")
-    (problem,) = layout_problems(fig)
-    assert "'sticking out'" in problem and "right by" in problem
 
 
 def test_tick_labels_outside_the_canvas_are_reported():

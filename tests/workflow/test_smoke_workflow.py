@@ -7,6 +7,7 @@ the stages that read it, with a short reason.  Each step is announced on the ter
 tests take minutes).
 """
 
+import csv
 import hashlib
 import re
 import shutil
@@ -17,6 +18,7 @@ from pathlib import Path
 import pytest
 
 from camless.artifacts import read_artifact
+from camless.claims import COLUMNS
 
 REPO = Path(__file__).resolve().parents[2]
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
@@ -75,10 +77,11 @@ def test_smoke_outputs_and_report(smoke, request):
     h1 = read_artifact(results / "actuator/h1.h5", stage="actuator_h1", require=["f", "H1"])
     assert h1["f"].size == 199  # config/smoke.yaml size, not the full grid
     assert h1.units["f"] == "Hz"
-    claims = (results / "claims.csv").read_text().splitlines()
-    assert claims[0] == "claim,thesis_ref,thesis_value,reproduced_value,unit,tolerance,verdict"
-    row = next(r for r in claims if r.startswith("h1_resonance_frequency,"))
-    assert row.endswith(",reproduced")
+    with open(results / "claims.csv", newline="") as fh:
+        claims = list(csv.DictReader(fh))
+    assert tuple(claims[0]) == COLUMNS
+    row = next(r for r in claims if r["claim"] == "h1_resonance_frequency")
+    assert (row["verdict"], row["kind"]) == ("reproduced", "by construction")
     for log in ("actuator/linearization.log", "actuator/h1.log"):
         assert "finished" in (results / "logs" / log).read_text()
     assert (results / "benchmarks/actuator/h1.tsv").is_file()
@@ -86,14 +89,13 @@ def test_smoke_outputs_and_report(smoke, request):
     _run(smoke, "--workflow-profile", "workflow/profiles/ci", "--report",
          "results/report.html")
     html = (results / "report.html").read_text()
-    assert "fig_3_5a_h1.png" in html and "claims.csv" in html and "claims.html" in html
+    assert "fig_3_5a_h1.png" in html and "claims.html" in html and "coverage.html" in html
+    # CSV results appear as HTML table pages (the report cannot show a CSV in place)
+    assert "volterra_errors_table.html" in html and "sensitivity_table.html" in html
     assert "Reproduces" in html  # figure captions name the thesis figure
-    assert "coverage.html" in html
 
 
 def test_coverage_lists_every_thesis_figure_with_its_status(smoke):
-    import csv
-
     from camless.coverage import FIGURE_STATUSES, NOT_BUILT, load_thesis_figures
 
     with open(smoke / "results/coverage.csv", newline="") as fh:
@@ -118,13 +120,20 @@ def test_rerun_is_byte_identical(smoke, request):
 @pytest.mark.parametrize(("module", "expected"), [
     # the coverage page reads every figure and the claims table
     ("camless/plots/actuator.py", {"plot_actuator_h1", "coverage"}),
-    ("camless/claims.py", {"claims", "coverage"}),
+    # every strand's claims stage writes its artifact with camless.claims.claims_data
+    ("camless/claims.py", "claims*"),
     ("camless/actuator/claims.py", {"claims_actuator", "claims", "coverage"}),
 ])
 def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected, request):
     _say(request, f"dry run after editing {module}")
     assert _planned_jobs(smoke) == set(), "the smoke run should be complete"
-    assert _planned_after_edit(smoke, module) == expected
+    planned = _planned_after_edit(smoke, module)
+    if expected == "claims*":
+        assert "claims" in planned and {"claims_actuator", "claims_engine"} <= planned
+        assert all(r in ("claims", "coverage") or r.startswith("claims_") for r in planned), \
+            planned
+    else:
+        assert planned == expected
     assert _planned_jobs(smoke) == set()
 
 
