@@ -10,7 +10,7 @@ actuator:
   inner_loop:
     # i = k_st (r - x_p), Fig. 3.4.  The thesis does not give k_st.  Chosen: 100 A/m puts the
     # peak of |H1| at 24.99 Hz with x_peq = 2 mm, matching "the resonance ... near 25 Hz"
-    # (Fig. 3.5a).  The resonance scales with k_st times the orifice gain a34 (DESIGN.md).
+    # (Fig. 3.5a).  The resonance scales with k_st times the orifice gain a34 (docs/design.md).
     k_st_A_per_m: 100.0
     # Equilibrium piston position x_peq (section 3.3.1, "Variable shift").  Not given.
     # Chosen: 2 mm, mid-stroke of the 0..4 mm valve lifts of chapter 4; gives
@@ -78,7 +78,7 @@ engine:
     # "best tuned eta of 8").  The imaging strand re-estimates it.
     eta: 8.0
     # Chosen: the transfer (2.24) is scaled by m2/(m2 + floor), floor = 1e-6 x initial mass, so
-    # the unmixed zone empties smoothly (DESIGN.md); no effect while m2 >> floor.
+    # the unmixed zone empties smoothly (docs/design.md); no effect while m2 >> floor.
     unmixed_mass_floor_rel: 1.0e-6
     # Chosen: exhaust back-flow joins the unmixed (residual) zone; (2.15) as printed puts it in
     # the mixed zone, which would create a mixed zone before IVO, contrary to sec. 2.3.1.
@@ -157,7 +157,7 @@ volterra:
   # Sharpness k of the tanh switch in the smooth orifice (3.30) [1/m].  Not given in the thesis.
   # Chosen: 1000 1/m.  tanh's Taylor series converges only for k |x_s| < pi/2, and the spool
   # swings ~0.71 mm at A = 1.25 mm near resonance, so k must stay below ~2200 1/m; k >= 3000
-  # makes the order-4 series diverge (DESIGN.md).  Within that bound a larger k is closer to
+  # makes the order-4 series diverge (docs/design.md).  Within that bound a larger k is closer to
   # the original orifice (3.26); measured at 1.25 mm, N = 4: median model-vs-(tanh-)simulation
   # error of Y1 2e-5 (k=300), 4e-4 (1000), 3e-3 (2000); of Y3 1e-2, 1e-1, 4e-1.  1000 is the
   # largest value that keeps every harmonic up to 4 within ~12 % (median).

@@ -76,7 +76,7 @@ def test_unit_static_gain_and_stability(params):
     model = linearize(params, LOOP)
     assert abs(frequency_response(model, 0.0) - 1.0) < 1e-12
     assert np.all(model.eigenvalues.real < 0)
-    # the lightly damped hydraulic mode near 1 kHz (DESIGN.md)
+    # the lightly damped hydraulic mode near 1 kHz (docs/design.md)
     assert np.max(np.abs(model.eigenvalues.imag)) / (2 * np.pi) == pytest.approx(996.5, abs=5)
 
 
@@ -91,7 +91,7 @@ def test_resonance_near_25_hz_and_two_peak_finders_agree(params):
 
 
 def test_resonance_moves_with_k_st(params):
-    """The resonance rises with the inner-loop gain (DESIGN.md: it scales with k_st * a34)."""
+    """The resonance rises with the inner-loop gain (docs/design.md: it scales with k_st * a34)."""
     f = [resonance(linearize(params, InnerLoop(k, 2e-3)), 1.0, 100.0)[0] for k in (80, 100, 150)]
     assert f[0] < f[1] < f[2]
 

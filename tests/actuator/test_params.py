@@ -16,7 +16,7 @@ def test_equilibrium_pressure(repo):
     p = load_table_3_1(repo / "data/actuator/table_3_1.csv")
     eq = equilibrium(p, InnerLoop(k_st=100.0, x_peq=2e-3))
     assert eq.p_ceq == pytest.approx((20e3 * 2e-3 + 75) / 44.18e-6, rel=1e-15)
-    assert eq.p_ceq == pytest.approx(2.603e6, rel=1e-3)  # DESIGN.md: about 2.6 MPa
+    assert eq.p_ceq == pytest.approx(2.603e6, rel=1e-3)  # docs/design.md: about 2.6 MPa
     assert eq.p_seq + eq.p_req == pytest.approx(p.p_s - p.p_r, rel=1e-15)
     lo, hi = x_peq_range(p)
     assert lo == 0.0 and hi == pytest.approx(3.98e-3, abs=1e-5)

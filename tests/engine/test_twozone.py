@@ -72,7 +72,7 @@ def test_mixing_degree_monotone_and_near_linear_in_eta(model, options):
                     for e in etas])
     assert np.all(np.diff(mix) > 0)
     slope = mix[1] / etas[1]
-    # roughly proportional for small eta (DESIGN.md: about 0.0067 per unit eta)
+    # roughly proportional for small eta (docs/design.md: about 0.0067 per unit eta)
     np.testing.assert_allclose(mix[1:5] / etas[1:5], slope, rtol=0.02)
     assert 0.003 < slope < 0.02
 

@@ -51,7 +51,7 @@ class LinearModel:
         """The same system in scaled coordinates ``x = diag(state_scale) z``.
 
         ``u = input_scale * v`` and ``y = output_scale * w``; returns the model from v to w.
-        Scaling (mm, 0.1 m/s, MPa) keeps the Carleman matrices well conditioned (DESIGN.md).
+        Scaling (mm, 0.1 m/s, MPa) keeps the Carleman matrices well conditioned (docs/design.md).
         """
         t = np.asarray(state_scale, dtype=float)
         return LinearModel(
