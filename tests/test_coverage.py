@@ -11,6 +11,7 @@ from camless.coverage import (
     REPRODUCED,
     CoverageError,
     ThesisFigure,
+    attach_claims,
     caption_references,
     claim_coverage,
     config_value,
@@ -127,6 +128,8 @@ def test_claims_count_only_independent_and_recovery():
     assert [r["claim"] for r in rows] == ["a", "b", "c"]  # chapter 1 is not covered
     assert [r["status"] for r in rows] == [REPRODUCED, HOLDS_NOT_COUNTED, NOT_REPRODUCED]
     assert rows[0]["figure"] == "3.5" and rows[2]["detail"] == "ours is 3 K off"
+    figs = {r["figure"]: r for r in attach_claims(figure_coverage(THESIS, []), rows)}
+    assert figs["3.5"]["claims"] == "1: 1 reproduced" and figs["2.12"]["claims"] == ""
 
 
 def test_the_list_of_figures_is_checked(tmp_path):

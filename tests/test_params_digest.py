@@ -2,7 +2,7 @@
 
 import pickle
 
-from camless.params_digest import CodeHash, Digest, digest
+from camless.params_digest import Digest, digest
 
 
 def test_the_repr_is_short_and_changes_with_any_nested_value():
@@ -22,10 +22,3 @@ def test_it_is_the_dictionary_for_the_script():
     back = pickle.loads(pickle.dumps(d, protocol=4))  # as the job's script receives it
     assert type(back) is dict and back == {"a": 1, "b": [1.5, 2]}
 
-
-def test_a_code_hash_is_the_hex_string_with_a_named_repr():
-    h = CodeHash("ab" * 32)
-    assert h == "ab" * 32 and str(h) == "ab" * 32 and f"{h}" == "ab" * 32
-    assert repr(h) == "<code sha256:abababababababab>"
-    back = pickle.loads(pickle.dumps(h, protocol=4))
-    assert type(back) is str and back == h

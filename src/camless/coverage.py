@@ -32,8 +32,9 @@ from pathlib import Path
 
 __all__ = [
     "CLAIM_STATUSES", "COUNTED_KINDS", "CoverageError", "FIGURE_STATUSES", "Caption",
-    "FigureFile", "ThesisFigure", "caption_references", "claim_coverage", "figure_coverage",
-    "load_thesis_figures", "parse_caption", "parse_figure_name", "write_csv", "write_html",
+    "FigureFile", "ThesisFigure", "attach_claims", "caption_references", "claim_coverage",
+    "config_value", "figure_coverage", "load_thesis_figures", "parse_caption",
+    "parse_figure_name", "write_csv", "write_html",
 ]
 
 REPRODUCED = "reproduced"
@@ -244,8 +245,22 @@ def figure_coverage(thesis: Sequence[ThesisFigure],
                 detail = " ".join(f"{_panel(f)}{c.matches}" for f, c in files)
         rows.append({"figure": fig.figure, "chapter": str(fig.chapter), "caption": fig.caption,
                      "status": status, "detail": detail,
-                     "files": " ".join(Path(f.path).name for f, _ in files)})
+                     "files": " ".join(Path(f.path).name for f, _ in files),
+                     "claims": ""})
     return rows
+
+
+def attach_claims(figures: Sequence[dict[str, str]],
+                  claims: Sequence[Mapping[str, str]]) -> list[dict[str, str]]:
+    """Each figure row with a ``claims`` summary of the claims that cite it (from
+    :func:`claim_coverage`), e.g. ``2 of 3 reproduced; 1 holds, not counted``."""
+    out = []
+    for row in figures:
+        mine = [c for c in claims if c["figure"] == row["figure"]]
+        parts = [f"{sum(c['status'] == s for c in mine)} {s}" for s in CLAIM_STATUSES]
+        summary = ", ".join(p for p in parts if not p.startswith("0 "))
+        out.append({**row, "claims": f"{len(mine)}: {summary}" if mine else ""})
+    return out
 
 
 def _panel(file: FigureFile) -> str:
@@ -286,7 +301,7 @@ def claim_coverage(claims: Iterable[Mapping[str, str]]) -> list[dict[str, str]]:
     return rows
 
 
-FIGURE_COLUMNS = ("figure", "chapter", "caption", "status", "detail", "files")
+FIGURE_COLUMNS = ("figure", "chapter", "caption", "status", "detail", "claims", "files")
 CLAIM_COLUMNS = ("claim", "thesis_ref", "figure", "kind", "verdict", "status", "detail")
 
 

@@ -6,9 +6,10 @@ differs from today's, prints both in full ("Params have changed since last execu
 is the same dictionary (scripts read it as before) whose ``repr`` is a sha256 digest of its
 canonical JSON: any changed value changes the digest, so exactly the stages whose settings
 changed rerun, and the reason reads ``before: <science sha256:1a2b...> now: <science
-sha256:9f8e...>``.  :class:`CodeHash` does the same for the ``code=`` param (the hash of a
-script and its library closure): the full hex string for the script, ``<code sha256:...>`` in
-the reason.  Standard library only (used at Snakefile parse time).
+sha256:9f8e...>``.  (A string param cannot carry its own ``repr``: Snakemake formats string
+params with the job's wildcards, which returns a plain ``str``; the ``code=`` hash therefore
+prints as its 64 hex digits, which is short enough.)  Standard library only (used at Snakefile
+parse time).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import json
 from collections.abc import Mapping
 from typing import Any
 
-__all__ = ["CodeHash", "Digest", "canonical_json", "digest"]
+__all__ = ["Digest", "canonical_json", "digest"]
 
 
 def canonical_json(value: Any) -> str:
@@ -49,12 +50,3 @@ def digest(mapping: Mapping[str, Any], label: str = "science") -> Digest:
     """``mapping`` as a :class:`Digest` labelled ``label`` (the param's name)."""
     return Digest(mapping, label)
 
-
-class CodeHash(str):
-    """A sha256 hex string whose ``repr`` names it: ``<code sha256:first 16 hex digits>``."""
-
-    def __repr__(self) -> str:
-        return f"<code sha256:{str(self)[:16]}>"
-
-    def __reduce__(self):  # the job's script gets a plain str (h5py stores no str subclass)
-        return (str, (str(self),))

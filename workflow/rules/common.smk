@@ -6,7 +6,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.io import is_flagged
 
 from camless.codehash import code_sha256
-from camless.params_digest import CodeHash, digest  # noqa: F401  (rules: science=digest({...}))
+from camless.params_digest import digest  # noqa: F401  (rules: science=digest({...}))
 from camless.config_checks import cross_checks
 from camless.configcheck import ConfigError, load_schema, validate_config
 
@@ -29,7 +29,7 @@ except ConfigError as exc:
 
 def code_hash(script):
     """Hash of a workflow script and the camless modules it imports (camless.codehash)."""
-    return CodeHash(code_sha256(ROOT / "workflow/scripts" / script, ROOT / "src"))
+    return code_sha256(ROOT / "workflow/scripts" / script, ROOT / "src")
 
 
 def pick(mapping, *keys):

@@ -5,6 +5,7 @@ import csv
 from pathlib import Path
 
 from camless.coverage import (
+    attach_claims,
     claim_coverage,
     figure_coverage,
     load_thesis_figures,
@@ -25,6 +26,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     figures = figure_coverage(thesis, produced)
     with open(snakemake.input.claims, newline="") as fh:
         claims = claim_coverage(csv.DictReader(fh))
+    figures = attach_claims(figures, claims)
     for row in figures:
         log.info("Fig. %s: %s%s", row["figure"], row["status"],
                  f" ({row['files']})" if row["files"] else "")
