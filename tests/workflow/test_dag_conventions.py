@@ -1,10 +1,11 @@
-"""Every strand is held to the figure and caption conventions the coverage page reads:
+"""The parsed DAG's conventions, for every strand (rules made in loops included):
 
 - a figure reproducing a thesis figure is named ``fig_<chapter>_<number>[panel]_<slug>.png`` and
   its caption ``workflow/report/fig_<chapter>_<number>[panel].rst`` starts with
   ``Reproduces **thesis Fig. X.Y**`` for the same figure, and states a verdict;
 - every thesis figure of chapters 2-4 gets a coverage status;
-- every rule has a docstring (``snakemake --list-rules`` explains the DAG).
+- every rule has a docstring (``snakemake --list-rules`` explains the DAG), a log, a benchmark,
+  a code hash and a script.
 """
 
 import re
@@ -118,3 +119,21 @@ def test_workflow_scripts_do_not_shadow_importable_modules():
         if spec is not None and spec.origin and Path(spec.origin).parent != script.parent:
             clashes.append(f"{script.name} shadows {spec.origin}")
     assert not clashes, clashes
+
+
+def test_every_parsed_rule_logs_benchmarks_hashes_its_code_and_runs_a_script(parsed_workflow):
+    """The source-level convention test sees `rule name:` blocks only; this one also holds the
+    rules made in loops (plots per figure, report tables per CSV)."""
+    problems = []
+    for r in parsed_workflow.rules:
+        if r.name == "all":
+            continue
+        if not r.log:
+            problems.append(f"{r.name}: no log")
+        if r.benchmark is None:
+            problems.append(f"{r.name}: no benchmark")
+        if "code" not in r.params.keys():
+            problems.append(f"{r.name}: no params.code")
+        if not r.script:
+            problems.append(f"{r.name}: no script")
+    assert not problems, problems
