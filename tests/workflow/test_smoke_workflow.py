@@ -30,8 +30,14 @@ pytestmark = pytest.mark.workflow
 
 def _say(request, message):
     """Announce a step on the terminal, past pytest's output capture."""
-    reporter = request.config.pluginmanager.getplugin("terminalreporter")
-    if reporter is not None:
+    plugins = request.config.pluginmanager
+    reporter, capture = plugins.getplugin("terminalreporter"), plugins.getplugin("capturemanager")
+    if reporter is None:
+        return
+    if capture is None:
+        reporter.write_line(f"[smoke] {message}")
+        return
+    with capture.global_and_fixture_disabled():
         reporter.write_line(f"[smoke] {message}")
 
 
