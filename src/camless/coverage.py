@@ -341,12 +341,14 @@ def _counts(rows: Sequence[Mapping[str, str]], statuses: Sequence[str]) -> str:
     return ", ".join(p for p in parts if not p.startswith("0 "))
 
 
-def _table(rows: Sequence[Mapping[str, str]], columns: Sequence[str]) -> str:
+def _table(rows: Sequence[Mapping[str, str]], columns: Sequence[str],
+           style: Mapping[str, str] | None = None) -> str:
+    style = {**_STYLE, **(style or {})}
     if not rows:
         return "<p><i>none</i></p>"
     head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
     body = "".join(
-        f'<tr style="background:{_STYLE.get(r["status"], "#fff")}">'
+        f'<tr style="background:{style.get(r["status"], "#fff")}">'
         + "".join(f"<td>{html.escape(str(r.get(c, '')))}</td>" for c in columns) + "</tr>"
         for r in rows)
     return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
@@ -382,7 +384,9 @@ def write_html(figures: Sequence[Mapping[str, str]], claims: Sequence[Mapping[st
         "<code>fig_&lt;chapter&gt;_&lt;number&gt;[panel]_&lt;slug&gt;.png</code>, their "
         "captions' <i>Matches the thesis</i> / <i>Differs from the thesis</i> paragraphs, the "
         "claims table, and the thesis's list of figures (data/coverage/thesis_figures.csv).</p>"
-        + link + "<h3>Figures</h3>" + _table(figures, FIGURE_COLUMNS)
+        + link + "<h3>Figures</h3>"
+        # a figure "not reproduced" is a schematic: nothing failed, nothing to compute
+        + _table(figures, FIGURE_COLUMNS, {NOT_REPRODUCED: "#f2f2f2"})
         + "<h3>Claims counted as reproductions</h3>" + _table(counted, CLAIM_COLUMNS)
         + "<h3>Claims that hold but are not counted (by construction, structural)</h3>"
         + _table(apart, CLAIM_COLUMNS)

@@ -69,9 +69,13 @@ COVERAGE_FIGURES = sorted({str(t) for t in ALL_TARGETS
                            if _re.match(r"fig_\d", Path(str(t)).name) and str(t).endswith(".png")})
 COVERAGE_CAPTIONS = [report_caption(t) for t in COVERAGE_FIGURES]
 # the config values the captions show ({{ snakemake.config[...] }}), so that the page can too
-COVERAGE_VALUES = {expr: config_value(config, expr)
-                   for caption in sorted(set(COVERAGE_CAPTIONS))
-                   for expr in caption_references((ROOT / caption).read_text())}
+COVERAGE_VALUES = {}
+for _caption in sorted(set(COVERAGE_CAPTIONS)):
+    for _expr in caption_references((ROOT / _caption).read_text()):
+        try:
+            COVERAGE_VALUES[_expr] = config_value(config, _expr)
+        except (KeyError, IndexError, TypeError):
+            raise WorkflowError(f"{_caption}: {_expr} names no config value") from None
 
 
 rule coverage:
