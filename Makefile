@@ -11,7 +11,7 @@ REPORT ?= results/report.html
 # their formatting pass (the lead formats them after merging the strands)
 SNAKEFMT_STRICT ?= 0
 
-.PHONY: install reproduce report report-check test test-all smoke bench lint clean
+.PHONY: install reproduce report report-check test test-all smoke bench lint clean verify
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -58,6 +58,10 @@ lint: $(STAMP)
 	@$(BIN)/snakefmt --check Snakefile workflow/rules || { \
 	  if [ "$(SNAKEFMT_STRICT)" = 1 ]; then exit 1; fi; \
 	  echo "make lint: snakefmt would reformat the rule files above; tolerated until their formatting pass (SNAKEFMT_STRICT=1 makes it fail)"; }
+
+## Check every artifact under results/ (HDF5 checksums, whole PNGs); prints the --forcerun line.
+verify: $(STAMP)
+	$(BIN)/python -m camless.verify results
 
 clean:
 	rm -rf results .snakemake

@@ -20,9 +20,20 @@ include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"  # last: reads every strand's figures
 
 
+onstart:
+    remove_orphaned_scripts()
+
+
+onsuccess:
+    remove_orphaned_scripts()
+
+
+onerror:
+    remove_orphaned_scripts()
+
+
 rule all:
     """Every figure, table and claim of the reproduction, and the coverage page (the default target)"""
     default_target: True
     input:
-        ALL_TARGETS,
-        "results/claims.csv",
+        default_targets(),

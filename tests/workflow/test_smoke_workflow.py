@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from _smoke import announce
 
 from camless.artifacts import read_artifact
 from camless.claims import COLUMNS
@@ -29,16 +30,7 @@ pytestmark = pytest.mark.workflow
 
 
 def _say(request, message):
-    """Announce a step on the terminal, past pytest's output capture."""
-    plugins = request.config.pluginmanager
-    reporter, capture = plugins.getplugin("terminalreporter"), plugins.getplugin("capturemanager")
-    if reporter is None:
-        return
-    if capture is None:
-        reporter.write_line(f"[smoke] {message}")
-        return
-    with capture.global_and_fixture_disabled():
-        reporter.write_line(f"[smoke] {message}")
+    announce(request, message)
 
 
 def _run(workdir, *args, timeout=600):
@@ -66,13 +58,9 @@ def _digests(results):
 
 
 @pytest.fixture(scope="module")
-def smoke(tmp_path_factory, request):
-    work = tmp_path_factory.mktemp("smoke") / "repo"
-    shutil.copytree(REPO, work, ignore=IGNORE)
-    _say(request, f"running the smoke workflow in {work} (a few minutes on 2 cores)")
-    _run(work, "--workflow-profile", "workflow/profiles/ci")
-    _say(request, "smoke workflow done")
-    return work
+def smoke(smoke_run):
+    """The session's complete smoke run (tests/workflow/conftest.py)."""
+    return smoke_run
 
 
 def test_smoke_outputs_and_report(smoke, request):
