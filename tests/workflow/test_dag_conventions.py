@@ -28,9 +28,8 @@ REPO = Path(__file__).resolve().parents[2]
 CAPTIONS = sorted((REPO / "workflow/report").glob("fig_*.rst"))
 # Captions written before the verdict convention; issue #7 item 3 adds their
 # **Matches the thesis:** / **Differs from the thesis:** paragraphs.  Delete each entry with it.
-PENDING_VERDICT = {"fig_2_5.rst", "fig_2_6.rst", "fig_2_12.rst", "fig_2_13.rst", "fig_2_14.rst",
-                   "fig_3_1.rst", "fig_3_5.rst", "fig_3_5a.rst", "fig_3_6.rst", "fig_3_7.rst",
-                   "fig_3_8.rst"}
+PENDING_VERDICT = {"fig_2_5.rst", "fig_3_1.rst", "fig_3_5.rst", "fig_3_5a.rst", "fig_3_6.rst",
+                   "fig_3_7.rst", "fig_3_8.rst"}
 
 
 def _report_pngs(workflow):
