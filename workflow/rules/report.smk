@@ -64,9 +64,12 @@ for _csv, (_name, _html, _flag) in REPORT_TABLES.items():
 
     ALL_TARGETS.append(_html)
 
-# thesis figures by their names (fig_<digit>...); camless.coverage checks the names strictly
-COVERAGE_FIGURES = sorted({str(t) for t in ALL_TARGETS
-                           if _re.match(r"fig_\d", Path(str(t)).name) and str(t).endswith(".png")})
+# thesis figures by their names (fig_<digit>...), among the targets and every rule's fixed
+# report outputs; camless.coverage checks the names strictly
+_REPORTED = [str(o) for _producer in workflow.rules for o in _producer.output
+             if is_flagged(o, "report") and not o.contains_wildcard()]
+COVERAGE_FIGURES = sorted({t for t in [*map(str, ALL_TARGETS), *_REPORTED]
+                           if _re.match(r"fig_\d", Path(t).name) and t.endswith(".png")})
 COVERAGE_CAPTIONS = [report_caption(t) for t in COVERAGE_FIGURES]
 # the config values the captions show ({{ snakemake.config[...] }}), so that the page can too
 COVERAGE_VALUES = {}
