@@ -14,6 +14,13 @@ volterra:
     n_check_tuples: 1
   spectra:
     n_frequencies: 25
+imaging:
+  # Sizes only: 4 cycles per angle (20 frames), one gas-free frame per angle, SLIC on one cycle.
+  synthetic:
+    n_cycles: 4
+    n_background_cycles: 1
+  peers:
+    slic_cycles: 1
 identification:
   # Sizes only: 25 tones per amplitude (every 4th held out: 19 fitting frequencies).
   experiment:

@@ -7,6 +7,7 @@ from dataclasses import replace
 from camless.artifacts import Data, write_artifact
 from camless.engine.calibration import calibrated_engine_from_config
 from camless.engine.studies import SENSITIVITY_FIELDS, sensitivity_grid, studies_from_config
+from camless.imaging.eta_calibration import study_eta
 from camless.runlog import stage_log
 
 UNITS = {"mixing_degree": "1", "m2_ivo_kg": "kg", "T2_ivo_K": "K", "m2_ivc_kg": "kg",
@@ -16,7 +17,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
     engine = calibrated_engine_from_config(science["model"], snakemake.input.calibration)
     model, opts = engine.model, engine.options
-    eta = float(science["model"]["twozone"]["eta"])
+    eta, eta_source = study_eta(science["model"]["twozone"],
+                                snakemake.input.get("eta_calibration"))
+    log.info("eta = %g (%s)", eta, eta_source)
     lift_mm = float(science["max_lift_mm"])
     cases = [c for cs in studies_from_config(science["studies"]).values() for c in cs]
     grid = sensitivity_grid(model, cases, eta, [lift_mm * 1e-3], science["ramp_cad"], opts)
@@ -33,6 +36,8 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     science["calibration_params_sha256"] = engine.calibration_sha256
     data = {
         "max_lift_mm": Data(lift_mm, "mm", "maximum lift of every valve in this batch"),
+        "eta": Data(eta, "1", "mixing parameter eta of (2.24)"),
+        "eta_source": Data(eta_source, "", "where eta came from (engine.twozone.eta_source)"),
         "ramp_cad": Data(grid.ramp_cad, "CAD", "ramp lengths"),
         "case": Data(grid.labels, "", "study/case labels"),
         "feasible": Data(grid.feasible[0], "", "ramps fit into every valve opening of every case"),

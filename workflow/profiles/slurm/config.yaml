@@ -58,6 +58,14 @@ set-resources:
   engine_sensitivity:
     runtime: 15
     mem_mb: 1000
+  # Imaging strand: the synthetic frames (frames, truth and rendering buffers) and the peer
+  # segmentations (SLIC ~0.1 s a frame); every other imaging rule fits the defaults.
+  imaging_frames:
+    runtime: 10
+    mem_mb: 1000
+  imaging_peers:
+    runtime: 10
+    mem_mb: 1000
   # Identification strand: the 300-tone RK4 records (2 numba threads, ~10 MB of samples); the
   # other identification rules fit the defaults.
   identification_experiment:
