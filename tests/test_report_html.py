@@ -21,3 +21,9 @@ def test_a_table_page_holds_every_row_and_the_csv_itself(tmp_path):
 def test_a_csv_without_header_is_an_error():
     with pytest.raises(ValueError, match="x.csv: no header row"):
         table_page("# only a comment\n", "t", "x.csv")
+
+
+def test_a_tsv_is_split_on_tabs(tmp_path):
+    (tmp_path / "t.tsv").write_text("a\tb\n1\t2\n")
+    page = write_table_page(tmp_path / "t.tsv", tmp_path / "t.html").read_text()
+    assert "<th>a</th><th>b</th>" in page and "data:text/tab-separated-values" in page

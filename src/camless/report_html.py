@@ -27,14 +27,14 @@ def csv_download_link(csv_text: str, filename: str) -> str:
     report's frame, where a top-level ``data:`` tab would not)."""
     b64 = base64.b64encode(csv_text.encode()).decode()
     name = html.escape(filename)
-    return (f'<a download="{name}" href="data:text/csv;charset=utf-8;base64,{b64}">'
+    mime = "text/tab-separated-values" if filename.endswith(".tsv") else "text/csv"
+    return (f'<a download="{name}" href="data:{mime};charset=utf-8;base64,{b64}">'
             f"download {name}</a>")
 
 
-def table_page(csv_text: str, title: str, filename: str) -> str:
-    """The HTML page of a CSV table: a heading, the row count, a download link, the table.
-
-    ``#`` comment lines are shown above the table.
+def table_page(csv_text: str, title: str, filename: str, delimiter: str = ",") -> str:
+    """The HTML page of a CSV (or, with ``delimiter="\\t"``, TSV) table: a heading, the row
+    count, a download link, the table.  ``#`` comment lines are shown above the table.
 
     Raises
     ------
@@ -43,7 +43,8 @@ def table_page(csv_text: str, title: str, filename: str) -> str:
     """
     lines = csv_text.splitlines()
     comments = [ln[1:].strip() for ln in lines if ln.startswith("#")]
-    rows = list(csv.reader(ln for ln in lines if ln.strip() and not ln.startswith("#")))
+    rows = list(csv.reader((ln for ln in lines if ln.strip() and not ln.startswith("#")),
+                           delimiter=delimiter))
     if not rows:
         raise ValueError(f"{filename}: no header row")
     header, body = rows[0], rows[1:]
@@ -66,7 +67,8 @@ def write_table_page(csv_path: str | os.PathLike, html_path: str | os.PathLike,
     """Render ``csv_path`` with :func:`table_page` to ``html_path``, atomically."""
     csv_path, html_path = Path(csv_path), Path(html_path)
     text = csv_path.read_text()
-    page = table_page(text, title or csv_path.name, csv_path.name)
+    page = table_page(text, title or csv_path.name, csv_path.name,
+                      "\t" if csv_path.suffix == ".tsv" else ",")
     html_path.parent.mkdir(parents=True, exist_ok=True)
     tmp = html_path.with_name(f".{html_path.name}.tmp")
     with open(tmp, "w", encoding="utf-8") as fh:

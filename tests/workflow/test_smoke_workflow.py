@@ -126,7 +126,8 @@ def test_editing_a_module_reruns_exactly_its_users(smoke, module, expected, requ
         assert "claims" in planned and {"claims_actuator", "claims_engine"} <= planned
         # the engine sensitivity table judges the mixed-zone onset by thesis_claims.csv; the
         # coverage page reads the claims table and every figure
-        judged = {"engine_sensitivity_table", "plot_engine_sensitivity", "coverage"}
+        judged = {"engine_sensitivity_table", "plot_engine_sensitivity",
+                  "report_table_engine_sensitivity", "coverage"}
         assert all(r == "claims" or r.startswith("claims_") or r in judged
                    for r in planned), planned
     else:

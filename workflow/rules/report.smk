@@ -9,7 +9,7 @@ import re as _re
 
 from camless.coverage import caption_references, config_value
 
-# CSV tables in the report.  The report shows PNG, HTML and PDF results in place but offers any
+# CSV (and TSV) tables in the report.  The report shows PNG, HTML and PDF results in place but offers any
 # other file only as a data: URL opened in a new tab, which Chromium leaves blank (the "eye icon
 # shows nothing").  So every CSV a rule flags with report() is shown as an HTML table instead
 # (camless.report_html): a generated rule report_table_<name> renders it with the CSV's caption,
@@ -19,13 +19,13 @@ REPORT_TABLES = {}  # csv path -> (rule name, html path, report flag of the csv)
 for _producer in list(workflow.rules):
     _htmls = [o for o in _producer.output if is_flagged(o, "report") and str(o).endswith(".html")]
     for _out in _producer.output:
-        if not (is_flagged(_out, "report") and str(_out).endswith(".csv")):
+        if not (is_flagged(_out, "report") and str(_out).endswith((".csv", ".tsv"))):
             continue
         if _out.contains_wildcard():
             raise WorkflowError(f"rule {_producer.name}: report CSV {_out} has wildcards; "
                                 "report.smk renders only fixed paths as table views")
         if not _htmls:
-            _stem = str(_out)[: -len(".csv")]
+            _stem = str(_out)[: -len(".csv")]  # .csv and .tsv alike
             REPORT_TABLES[str(_out)] = (
                 _re.sub(r"\W+", "_", f"report_table_{_stem[len(RESULTS) + 1 :]}"),
                 f"{_stem}_table.html",
@@ -54,9 +54,9 @@ for _csv, (_name, _html, _flag) in REPORT_TABLES.items():
         params:
             code=code_hash("report_table.py"),
         log:
-            log_path("report", f"table_{Path(_csv).stem}"),
+            log_path("report", _name),
         benchmark:
-            bench_path("report", f"table_{Path(_csv).stem}")
+            bench_path("report", _name)
         conda:
             "../envs/camless.yaml"
         script:
