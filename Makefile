@@ -11,7 +11,7 @@ REPORT ?= results/report.html
 # their formatting pass (the lead formats them after merging the strands)
 SNAKEFMT_STRICT ?= 0
 
-.PHONY: install reproduce report report-check test test-all smoke bench lint clean verify
+.PHONY: install reproduce report report-check test test-all smoke bench lint clean verify test-slurm
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -62,6 +62,11 @@ lint: $(STAMP)
 ## Check every artifact under results/ (HDF5 checksums, whole PNGs); prints the --forcerun line.
 verify: $(STAMP)
 	$(BIN)/python -m camless.verify results
+
+## The smoke workflow through a one-node SLURM on this machine (root; Debian's munge, slurmctld,
+## slurmd), byte-identical to a local run; prints both times (tools/test-slurm.sh).
+test-slurm: $(STAMP)
+	tools/test-slurm.sh
 
 clean:
 	rm -rf results .snakemake

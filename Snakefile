@@ -18,6 +18,7 @@ include: "workflow/rules/actuator_volterra.smk"
 include: "workflow/rules/engine.smk"
 include: "workflow/rules/imaging.smk"
 include: "workflow/rules/identification.smk"
+include: "workflow/rules/control.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"  # last: reads every strand's figures
 
@@ -39,3 +40,7 @@ rule all:
     default_target: True
     input:
         default_targets(),
+
+
+# after every rule is defined: plots and claims run on the submitting host on a cluster
+run_small_stages_locally()

@@ -448,3 +448,88 @@ identification:
     # benchmark: ~3 % on a 150 Hz pole at 1 % noise, removed by a Gauss-Newton polish on
     # (3.75)); at our measured noise (~2e-4 of |Y1|) the bias is far below the model error.
     polish: false
+
+control:
+  # Internal-model tracking control of the actuator, thesis chapter 4 (eqs. 4.1-4.33).  Plant:
+  # the inner-loop-stabilized actuator of the `actuator:` section (input r - x_peq, output
+  # x_p - x_peq), orifice sharpness from `volterra.k_tanh_per_m`.
+  # Design model: `analytic` (linearization of (3.31)-(3.36)) or `identified` (c1 G(s) of the
+  # identification strand's Wiener model, sec. 3.4, as the thesis designs on the identified
+  # model).  Chosen: identified (3 poles; the ~1 kHz hydraulic mode is not in it, and every
+  # design is still judged stable on the plant's own linearization and on both nonlinear
+  # plants).  `analytic` is the fallback that needs no identification run.
+  design_model: identified
+  # Orifice of the "simulation" plant.  Chosen: the original orifice (3.26), the physical
+  # dynamics (3.23)-(3.26) the thesis simulates (sec. 3.3.2); the smooth orifice (3.30) with
+  # k = 1000 1/m is much less nonlinear at these spool excursions (k x_s ~ 0.15) and is used by
+  # the error-GFRF stage, whose H1..H3 describe it.  `tanh` is allowed here too.
+  orifice: sharp
+  # Controller sample rate: 10 kHz (chosen; the thesis's xPC target rate is not given).
+  sample_rate_Hz: 10000.0
+  # RK4 steps of the plant per control sample, per orifice.  Chosen: 2 (20 kHz) for the smooth
+  # orifice (20 steps per period of the ~1 kHz hydraulic mode); 4 (40 kHz) for the sharp one:
+  # its kink costs RK4 order at each spool crossing, but the 15 s nonstationary max / RMS error
+  # at 40 kHz agree with 160 kHz to 2e-7 relative (measured; 20 kHz: 6e-7).
+  plant_substeps:
+    tanh: 2
+    sharp: 4
+  reference:
+    # (4.28) r = gamma_0 + gamma_1 cos(theta + psi_1).  Chosen: gamma_0 = 2 mm = x_peq (the
+    # "positive offset" of Fig. 4.3 about which the valve swings) and gamma_1 = 1 mm: the piston
+    # stays in 1..3 mm, the plant input stays near 1 mm, inside the valid region (the 1.75 mm
+    # tones near resonance of Fig. 3.7 leave it); psi_1 = -pi/2 so that r(0) = x_peq (no step).
+    offset_mm: 2.0
+    amplitude_mm: 1.0
+    phase_rad: -1.5707963267948966
+    # Sec. 4.3.3: omega_1 fixed at 10 Hz.  Chosen: 5 s run, errors judged after 1 s (the
+    # internal-model poles decay at 20 1/s: e^-20 of the transient is left).
+    stationary: {f_start_Hz: 10.0, rate_Hz_per_s: 0.0, duration_s: 5.0, evaluate_after_s: 1.0}
+    # Sec. 4.4.2: omega_1 rises linearly from 5 to 20 Hz at 1 Hz/s (15 s).  Chosen: errors
+    # judged after 3 s: the designed decay is 15 1/s, but on the experiment plant the
+    # high-order loop's start-up transient lasts to ~3 s (0.14 mm at 2-3 s, against 0.03 mm
+    # later); judged after 2 s the experiment's reduction would read 21 % instead of ~80 %.
+    nonstationary: {f_start_Hz: 5.0, rate_Hz_per_s: 1.0, duration_s: 15.0, evaluate_after_s: 3.0}
+  stabilizer:
+    # Pole placement (sec. 4.3.3): the design model's poles stay, each internal-model pole
+    # j k w moves to -im_decay + j k w.  Chosen: 20 1/s (IM transients settle in ~0.25 s); the
+    # observer's poles get real parts <= -200 1/s.  Reductions depend on these (report them).
+    im_decay_per_s: 20.0
+    observer_decay_per_s: 200.0
+  # Order N of the high-order internal models (4.26)/(4.33): harmonics 0..N.  Chosen: 4, the
+  # Volterra order of chapter 3.
+  high_order_N: 4
+  # Sweep N = 1..order_sweep_n_max for the claim "the reduction grows with N" (simulation).
+  order_sweep_n_max: 6
+  scheduling:
+    # LMI gain scheduling (sec. 4.4.1): grid of speeds over the nonstationary range.
+    # Chosen: 7 points (2.5 Hz apart), decay rate 15 1/s (below the 31 1/s of the lightly damped
+    # hydraulic mode), 4 check speeds inside each interval, bound 0.5 x 15 1/s.
+    n_grid: 7
+    sigma_per_s: 15.0
+    n_between: 4
+    check_fraction: 0.5
+  repetitive:
+    # (4.27) for the 10 Hz reference (L = 1000 samples).  Chosen: K_r = 0.5, zero-phase
+    # binomial Q with a 100 Hz cutoff (peaks at 0..40 Hz shrink with frequency, Fig. 4.3).
+    gain: 0.5
+    q_cutoff_Hz: 100.0
+  analysis:
+    # Frequency grid of margins and |F1| (4.21): up to just below Nyquist (size).
+    f_max_Hz: 4990.0
+    n_frequencies: 20000
+    # Bode plot of Fig. 4.3 (size; 0.01 Hz resolves the RC peaks).
+    bode_f_max_Hz: 50.0
+    bode_n_frequencies: 5001
+  spectra:
+    # DFT/STFT axes of Figs. 4.4-4.9.  STFT (4.11): Gaussian window a(t) = exp(-t^2/(2 s^2)),
+    # chosen s = 0.1 s (frequency resolution ~1.6 Hz, while omega_1 moves 0.1 Hz within s).
+    # Window centres: n_stft_times evenly inside [evaluate_after_s + 4 s, duration - 4 s] (s =
+    # stft_width_s; 4 s = 0.4 s).
+    f_max_Hz: 100.0
+    stft_width_s: 0.1
+    n_stft_times: 4
+    n_stft_frequencies: 401
+  error_gfrf:
+    # Predicted error spectrum (4.16)-(4.17) from F1..F3 (4.21)-(4.24) at harmonics 0..4.
+    order: 3
+    n_harmonics: 4

@@ -25,3 +25,12 @@ identification:
   # Sizes only: 25 tones per amplitude (every 4th held out: 19 fitting frequencies).
   experiment:
     n_frequencies: 25
+control:
+  # Sizes only: 2 s / 4 s runs, N up to 3, coarser grids.
+  reference:
+    stationary: {duration_s: 2.0}
+    nonstationary: {duration_s: 4.0}
+  order_sweep_n_max: 3
+  scheduling: {n_between: 2}
+  analysis: {n_frequencies: 4000, bode_n_frequencies: 1001}
+  spectra: {n_stft_times: 2, n_stft_frequencies: 101}

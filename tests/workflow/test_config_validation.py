@@ -101,6 +101,18 @@ BAD = [
     ("identification.experiment.sensor.sample_rate_Hz", 1000.0,
      ["identification.experiment.sensor.sample_rate_Hz", "aliases"]),
     ("identification.fit.max_degree", 13, ["identification.fit.max_degree", "<= 12"]),
+    # control strand
+    ("control.design_model", "fitted", ["control.design_model", "analytic"]),
+    ("control.high_order_N", 0, ["control.high_order_N", ">= 1"]),
+    ("control.scheduling.sigma_per_s", 100.0, ["control.scheduling.sigma_per_s", "<= 30"]),
+    ("control.reference.stationary.evaluate_after_s", 9.0,
+     ["control.reference.stationary.evaluate_after_s", "before the end"]),
+    ("control.reference.amplitude_mm", 2.0, ["control.reference.offset_mm", "seat"]),
+    ("control.reference.stationary.rate_Hz_per_s", 1.0,
+     ["control.reference.stationary.rate_Hz_per_s", "must be 0"]),
+    ("control.analysis.f_max_Hz", 6000.0, ["control.analysis.f_max_Hz", "Nyquist"]),
+    ("control.reference.stationary.f_start_Hz", 7.0, ["control.sample_rate_Hz",
+                                                      "whole number of samples"]),
 ]
 
 

@@ -43,13 +43,26 @@ def default_targets():
     plain ``snakemake`` rebuild it (tests/workflow/test_targets.py holds every strand to it).
     """
     targets = list(ALL_TARGETS)
-    for producer in workflow.rules:  # (a loop variable named rule reads as a rule to --lint)
-        if producer.name == "all":
+    # the linter takes the keyword, a space, any text and a colon for a rule: hence "r"
+    for r in workflow.rules:
+        if r.name == "all":
             continue
-        files = [f for f in producer.output if not is_flagged(f, "temp")]
-        files += [f for f in producer.input if str(f).startswith(f"{RESULTS}/")]
+        files = [f for f in r.output if not is_flagged(f, "temp")]
+        files += [f for f in r.input if str(f).startswith(f"{RESULTS}/")]
         targets += [str(f) for f in files if isinstance(f, str) and "{" not in str(f)]
     return list(dict.fromkeys(targets))
+
+
+def run_small_stages_locally():
+    """Make ``all`` and every ``plot_*`` and ``claims*`` rule local rules.
+
+    On a cluster these second-long, 1-CPU stages then run on the submitting host inside the
+    main Snakemake process, instead of each paying a batch job's start and two parses of this
+    Snakefile (the job and its step); locally nothing changes.  By name, so a new strand's plot
+    and claims rules follow without an edit.  The SLURM profile caps them with ``local-cores``.
+    """
+    small = [r.name for r in workflow.rules if r.name.startswith(("plot_", "claims"))]
+    workflow.localrules("all", *small)
 
 
 _RUN_STARTED = time.time()

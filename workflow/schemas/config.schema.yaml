@@ -5,7 +5,7 @@ description: >
   allowed, so that a typo stops the run before any job.
 type: object
 additionalProperties: false
-required: [actuator, engine, volterra, identification, imaging]
+required: [actuator, engine, volterra, identification, imaging, control]
 properties:
   actuator:
     $ref: actuator.schema.yaml
@@ -17,3 +17,5 @@ properties:
     $ref: imaging.schema.yaml
   identification:
     $ref: identification.schema.yaml
+  control:
+    $ref: control.schema.yaml
