@@ -20,6 +20,7 @@ include: "workflow/rules/imaging.smk"
 include: "workflow/rules/identification.smk"
 include: "workflow/rules/control.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/report.smk"  # last: reads every strand's figures
 
 
 onstart:
@@ -35,6 +36,7 @@ onerror:
 
 
 rule all:
+    """Every figure, table and claim of the reproduction, and the coverage page (the default target)"""
     default_target: True
     input:
         default_targets(),

@@ -10,7 +10,7 @@ actuator:
   inner_loop:
     # i = k_st (r - x_p), Fig. 3.4.  The thesis does not give k_st.  Chosen: 100 A/m puts the
     # peak of |H1| at 24.99 Hz with x_peq = 2 mm, matching "the resonance ... near 25 Hz"
-    # (Fig. 3.5a).  The resonance scales with k_st times the orifice gain a34 (DESIGN.md).
+    # (Fig. 3.5a).  The resonance scales with k_st times the orifice gain a34 (docs/design.md).
     k_st_A_per_m: 100.0
     # Equilibrium piston position x_peq (section 3.3.1, "Variable shift").  Not given.
     # Chosen: 2 mm, mid-stroke of the 0..4 mm valve lifts of chapter 4; gives

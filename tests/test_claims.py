@@ -105,6 +105,10 @@ def test_csv_and_html(tmp_path):
     page = write_html(rows, tmp_path / "c.html").read_text()
     assert "1 of 1</b> independent and recovery claims reproduced" in page
     assert "thesis: near 25 Hz<br>ours: peak at 25.10 Hz" in page
+    # the apart section is empty: a note, not an empty table; the CSV is linked for download
+    assert "<p><i>none</i></p>" in page and page.count("<table>") == 1
+    page = write_html(rows, tmp_path / "c.html", out).read_text()
+    assert 'download="c.csv" href="data:text/csv' in page
 
 
 @pytest.mark.parametrize(("body", "match"), [

@@ -382,6 +382,8 @@ _HTML_COLUMNS = ("claim", "strand", "thesis_ref", "kind", "statement", "comparis
 
 
 def _html_rows(rows: list[Mapping[str, str]]) -> str:
+    if not rows:  # an empty table would read as a broken view
+        return "<p><i>none</i></p>"
     head = "".join(f"<th>{html.escape(c)}</th>" for c in _HTML_COLUMNS)
     body = []
     for r in rows:
@@ -393,13 +395,21 @@ def _html_rows(rows: list[Mapping[str, str]]) -> str:
     return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
 
 
-def write_html(rows: Iterable[Mapping[str, str]], path: str | os.PathLike) -> Path:
+def write_html(rows: Iterable[Mapping[str, str]], path: str | os.PathLike,
+               csv_path: str | os.PathLike | None = None) -> Path:
     """Write the claims table as a self-contained HTML page (for the report), atomically.
 
     The headline counts only independent and recovery claims as reproductions; the
-    by-construction and structural claims are listed apart, below.
+    by-construction and structural claims are listed apart, below.  With ``csv_path`` (the
+    table :func:`write_csv` wrote), the page links that CSV for download: the report shows
+    this page in place of the CSV.
     """
+    from camless.report_html import csv_download_link
+
     rows = list(rows)
+    link = ""
+    if csv_path is not None:
+        link = f"<p>{csv_download_link(Path(csv_path).read_text(), Path(csv_path).name)}</p>"
     h = headline(rows)
     counted = [r for r in rows if r["kind"] in COUNTED_KINDS]
     other = [r for r in rows if r["kind"] not in COUNTED_KINDS]
@@ -413,8 +423,8 @@ def write_html(rows: Iterable[Mapping[str, str]], path: str | os.PathLike) -> Pa
         f"reproduced ({h['not_reproduced']} not reproduced, {h['not_computed']} not computed)."
         f" Apart from these, {h['other_reproduced']} of {h['other']} claims that hold by "
         "construction (an open choice set to match) or by the model's structure agree; they "
-        "are not counted as reproductions.</p>"
-        "<h3>Independent and recovery claims</h3>" + _html_rows(counted)
+        "are not counted as reproductions.</p>" + link
+        + "<h3>Independent and recovery claims</h3>" + _html_rows(counted)
         + "<h3>By construction and structural claims (not counted)</h3>" + _html_rows(other)
         + "</body></html>\n"
     )

@@ -28,3 +28,17 @@ def digests(results):
             for p in sorted(Path(results).rglob("*"))
             if p.is_file() and p.suffix in {".h5", ".csv", ".png", ".html"}
             and not p.name.startswith(".")}
+
+
+def announce(request, message):
+    """Print ``[smoke] message`` on the terminal now, past pytest's output capture (the smoke
+    tests take minutes: say what they are doing)."""
+    plugins = request.config.pluginmanager
+    reporter, capture = plugins.getplugin("terminalreporter"), plugins.getplugin("capturemanager")
+    if reporter is None:
+        return
+    if capture is None:
+        reporter.write_line(f"[smoke] {message}")
+        return
+    with capture.global_and_fixture_disabled():
+        reporter.write_line(f"[smoke] {message}")

@@ -8,16 +8,17 @@ share this one (``smoke_run``) and must leave it complete, or work on a copy of 
 import shutil
 
 import pytest
-from _smoke import CI, IGNORE, REPO, digests, run_snakemake
+from _smoke import CI, IGNORE, REPO, announce, digests, run_snakemake
 
 
 @pytest.fixture(scope="session")
-def smoke_run(tmp_path_factory):
+def smoke_run(tmp_path_factory, request):
     """A copy of the repository on which the smoke workflow (CI profile) has run to the end."""
     work = tmp_path_factory.mktemp("smoke") / "repo"
     shutil.copytree(REPO, work, ignore=IGNORE)
-    print(f"\n[smoke] running the smoke workflow in {work} ...", flush=True)
+    announce(request, f"running the smoke workflow in {work} (minutes on 2 cores) ...")
     run_snakemake(work, *CI)
+    announce(request, "smoke workflow complete")
     return work
 
 
@@ -33,3 +34,32 @@ def copy_of_smoke(smoke_run, tmp_path):
     work = tmp_path / "repo"
     shutil.copytree(smoke_run, work, symlinks=True)
     return work
+
+
+@pytest.fixture(scope="session")
+def parsed_workflow():
+    """The Snakemake workflow object (config.yaml + config/smoke.yaml), parsed once (about 2 s;
+    no DAG, no job runs), for tests of the rules' declarations."""
+    from snakemake.api import SnakemakeApi
+    from snakemake.settings.types import (
+        ConfigSettings,
+        DeploymentSettings,
+        OutputSettings,
+        Quietness,
+        ResourceSettings,
+        StorageSettings,
+        WorkflowSettings,
+    )
+
+    with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+        workflow_api = api.workflow(
+            resource_settings=ResourceSettings(cores=1),
+            config_settings=ConfigSettings(
+                configfiles=[REPO / "config.yaml", REPO / "config/smoke.yaml"]),
+            storage_settings=StorageSettings(),
+            workflow_settings=WorkflowSettings(),
+            deployment_settings=DeploymentSettings(),
+            snakefile=REPO / "Snakefile",
+            workdir=REPO,
+        )
+        yield workflow_api._workflow  # parsed on first access

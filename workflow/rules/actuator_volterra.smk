@@ -35,10 +35,10 @@ rule volterra_gfrf:
     output:
         f"{RESULTS}/volterra/volterra_gfrf.h5",
     params:
-        science={
+        science=digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": {**pick(VOL, "k_tanh_per_m", "order", "gfrf"), "spectra": VOL_GRID},
-        },
+        }),
         code=code_hash("volterra_gfrf.py"),
     log:
         log_path("volterra", "volterra_gfrf"),
@@ -59,10 +59,10 @@ rule volterra_spectra:
     output:
         f"{RESULTS}/volterra/volterra_spectra.h5",
     params:
-        science={
+        science=digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": pick(VOL, "k_tanh_per_m", "order", "spectra"),
-        },
+        }),
         code=code_hash("volterra_spectra.py"),
     log:
         log_path("volterra", "volterra_spectra"),
@@ -83,12 +83,12 @@ rule volterra_sweep:
     output:
         VOL_SWEEP,
     params:
-        science=lambda wc: {
+        science=lambda wc: digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": {**pick(VOL, "k_tanh_per_m", "sweep"), "spectra": VOL_GRID},
             "orifice": wc.orifice,
             "amplitude_mm": float(wc.amp),
-        },
+        }),
         code=code_hash("volterra_sweep.py"),
     log:
         log_path("volterra", "volterra_sweep_{orifice}_A{amp}mm"),
@@ -118,8 +118,8 @@ rule volterra_errors:
             subcategory="Analytic spectra",
         ),
     params:
-        science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
-                 "orifices": VOL_ORIFICES, "smooth_orifice": VOL_SIM},
+        science=digest({"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"],
+                 "orifices": VOL_ORIFICES, "smooth_orifice": VOL_SIM}),
         code=code_hash("volterra_errors.py"),
     log:
         log_path("volterra", "volterra_errors"),
@@ -146,10 +146,10 @@ rule volterra_convergence:
             subcategory="Analytic spectra",
         ),
     params:
-        science={
+        science=digest({
             "inner_loop": ACT["inner_loop"],
             "volterra": pick(VOL, "k_tanh_per_m", "order", "convergence"),
-        },
+        }),
         code=code_hash("volterra_convergence.py"),
     log:
         log_path("volterra", "volterra_convergence"),
@@ -172,7 +172,7 @@ rule volterra_orifice:
     output:
         f"{RESULTS}/volterra/orifice_map.h5",
     params:
-        science={"inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]},
+        science=digest({"inner_loop": ACT["inner_loop"], "k_tanh_per_m": VOL["k_tanh_per_m"]}),
         code=code_hash("volterra_orifice.py"),
     log:
         log_path("volterra", "volterra_orifice"),
@@ -223,7 +223,7 @@ for _fig, _name in _VOL_FIG_NAMES.items():
             ),
         params:
             figure=_fig,
-            science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]},
+            science=digest({"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]}),
             code=code_hash("plot_volterra.py"),
         log:
             log_path("volterra", f"plot_volterra_{_fig.replace('.', '_')}"),
@@ -247,7 +247,7 @@ rule claims_volterra:
     output:
         f"{RESULTS}/volterra/claims.h5",
     params:
-        science={"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]},
+        science=digest({"report_amplitude_mm": VOL["spectra"]["report_amplitude_mm"]}),
         code=code_hash("claims_volterra.py"),
     log:
         log_path("volterra", "claims"),

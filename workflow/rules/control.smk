@@ -157,6 +157,7 @@ for _fig, (_name, _inputs) in _CTL_FIGS.items():
     _cap = f"fig_{_tag}" if _fig[0].isdigit() else f"control_{_tag}"
 
     rule:
+        """One figure of the control strand (Figs. 4.2-4.9, design and error views) from its artifacts"""
         name:
             f"plot_control_{_tag}"
         message:

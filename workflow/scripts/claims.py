@@ -29,7 +29,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     log.info("headline: %(reproduced)d of %(counted)d independent/recovery claims reproduced; "
              "%(other_reproduced)d of %(other)d by-construction/structural claims agree", counts)
     write_csv(rows, snakemake.output.csv)
-    write_html(rows, snakemake.output.html)
+    write_html(rows, snakemake.output.html, snakemake.output.csv)
     write_artifact(
         snakemake.output.h5,
         stage=snakemake.rule,
