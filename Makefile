@@ -7,8 +7,9 @@ CORES  ?= 2
 # the profile whose config the report is built with (ci: the smoke workflow's results)
 REPORT_PROFILE ?= default
 REPORT ?= results/report.html
-# snakefmt --check fails `make lint` only with SNAKEFMT_STRICT=1, until the rule files have had
-# their formatting pass (the lead formats them after merging the strands)
+# snakefmt --check fails `make lint` only with SNAKEFMT_STRICT=1: snakefmt 2.1 moves a rule's
+# docstring below its directives (and then cannot parse its own output), so the rule files
+# cannot take its formatting pass yet; it is reported, not enforced
 SNAKEFMT_STRICT ?= 0
 
 .PHONY: install reproduce report report-check test test-all smoke bench lint clean verify test-slurm
@@ -57,7 +58,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake --lint
 	@$(BIN)/snakefmt --check Snakefile workflow/rules || { \
 	  if [ "$(SNAKEFMT_STRICT)" = 1 ]; then exit 1; fi; \
-	  echo "make lint: snakefmt would reformat the rule files above; tolerated until their formatting pass (SNAKEFMT_STRICT=1 makes it fail)"; }
+	  echo "make lint: snakefmt would reformat the rule files above; reported, not enforced: snakefmt 2.1 misplaces rule docstrings (SNAKEFMT_STRICT=1 makes it fail)"; }
 
 ## Check every artifact under results/ (HDF5 checksums, whole PNGs); prints the --forcerun line.
 verify: $(STAMP)

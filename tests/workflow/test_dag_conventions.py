@@ -28,7 +28,7 @@ REPO = Path(__file__).resolve().parents[2]
 CAPTIONS = sorted((REPO / "workflow/report").glob("fig_*.rst"))
 # Captions written before the verdict convention; issue #7 item 3 adds their
 # **Matches the thesis:** / **Differs from the thesis:** paragraphs.  Delete each entry with it.
-PENDING_VERDICT = {"fig_2_5.rst", "fig_3_1.rst", "fig_3_5a.rst"}
+PENDING_VERDICT: set[str] = set()
 
 
 def _report_pngs(workflow):
