@@ -213,6 +213,24 @@ def _rhs(x0, x1, x2, x3, x4, u, prm):
             dv_s)
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _rk4_stages(x, u0, uh, u1, h, prm):
+    """The four stages of one classical RK4 step of :func:`_rhs` from state ``x`` (length 5)
+    with inputs ``u0``, ``uh``, ``u1`` at the step's start, middle and end.
+
+    The step itself is ``x += h/6 (k1 + 2 k2 + 2 k3 + k4)``; the callers (sine sweep, records,
+    the control strand's closed loop) apply it and use the stages to name a violation.
+    """
+    k1 = _rhs(x[0], x[1], x[2], x[3], x[4], u0, prm)
+    k2 = _rhs(x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1], x[2] + 0.5 * h * k1[2],
+              x[3] + 0.5 * h * k1[3], x[4] + 0.5 * h * k1[4], uh, prm)
+    k3 = _rhs(x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1], x[2] + 0.5 * h * k2[2],
+              x[3] + 0.5 * h * k2[3], x[4] + 0.5 * h * k2[4], uh, prm)
+    k4 = _rhs(x[0] + h * k3[0], x[1] + h * k3[1], x[2] + h * k3[2],
+              x[3] + h * k3[3], x[4] + h * k3[4], u1, prm)
+    return k1, k2, k3, k4
+
+
 @numba.njit(cache=True, error_model="numpy")
 def _violation(x, prm):
     for j in range(5):
@@ -250,13 +268,7 @@ def _tone(f, amp, x_init, M, prm, tol, min_periods, max_periods, n_harm, Y, sran
             u0 = amp * math.sin(dphi * i)
             uh = amp * math.sin(dphi * (i + 0.5))
             u1 = amp * math.sin(dphi * (i + 1))
-            k1 = _rhs(x[0], x[1], x[2], x[3], x[4], u0, prm)
-            k2 = _rhs(x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1], x[2] + 0.5 * h * k1[2],
-                      x[3] + 0.5 * h * k1[3], x[4] + 0.5 * h * k1[4], uh, prm)
-            k3 = _rhs(x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1], x[2] + 0.5 * h * k2[2],
-                      x[3] + 0.5 * h * k2[3], x[4] + 0.5 * h * k2[4], uh, prm)
-            k4 = _rhs(x[0] + h * k3[0], x[1] + h * k3[1], x[2] + h * k3[2],
-                      x[3] + h * k3[3], x[4] + h * k3[4], u1, prm)
+            k1, k2, k3, k4 = _rk4_stages(x, u0, uh, u1, h, prm)
             for j in range(5):
                 xold[j] = x[j]
                 x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
@@ -340,13 +352,7 @@ def _record_one(f, amp, x_init, h, substeps, n_settle, y_out, prm):
             u0 = amp * math.sin(w * t0)
             uh = amp * math.sin(w * (t0 + 0.5 * h))
             u1 = amp * math.sin(w * (t0 + h))
-            k1 = _rhs(x[0], x[1], x[2], x[3], x[4], u0, prm)
-            k2 = _rhs(x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1], x[2] + 0.5 * h * k1[2],
-                      x[3] + 0.5 * h * k1[3], x[4] + 0.5 * h * k1[4], uh, prm)
-            k3 = _rhs(x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1], x[2] + 0.5 * h * k2[2],
-                      x[3] + 0.5 * h * k2[3], x[4] + 0.5 * h * k2[4], uh, prm)
-            k4 = _rhs(x[0] + h * k3[0], x[1] + h * k3[1], x[2] + h * k3[2],
-                      x[3] + h * k3[3], x[4] + h * k3[4], u1, prm)
+            k1, k2, k3, k4 = _rk4_stages(x, u0, uh, u1, h, prm)
             for j in range(5):
                 xold[j] = x[j]
                 x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])

@@ -25,7 +25,7 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from camless.actuator.simulate import _rhs, _violation
+from camless.actuator.simulate import _rhs, _rk4_stages, _violation
 from camless.control.design import Controller
 from camless.control.exosystem import Reference
 
@@ -166,13 +166,7 @@ def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
         # ---- plant over the hold interval: n_sub RK4 steps of the actuator's own rhs
         uu = u * 1e-3
         for _ in range(n_sub):
-            k1 = _rhs(x[0], x[1], x[2], x[3], x[4], uu, prm)
-            k2 = _rhs(x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1], x[2] + 0.5 * h * k1[2],
-                      x[3] + 0.5 * h * k1[3], x[4] + 0.5 * h * k1[4], uu, prm)
-            k3 = _rhs(x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1], x[2] + 0.5 * h * k2[2],
-                      x[3] + 0.5 * h * k2[3], x[4] + 0.5 * h * k2[4], uu, prm)
-            k4 = _rhs(x[0] + h * k3[0], x[1] + h * k3[1], x[2] + h * k3[2],
-                      x[3] + h * k3[3], x[4] + h * k3[4], uu, prm)
+            k1, k2, k3, k4 = _rk4_stages(x, uu, uu, uu, h, prm)
             for j in range(5):
                 xold[j] = x[j]
                 x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
