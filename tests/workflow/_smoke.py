@@ -23,11 +23,18 @@ def run_snakemake(workdir, *args, timeout=900):
 
 
 def digests(results):
-    """sha256 of every artifact, table and figure under ``results`` (logs and benchmarks aside)."""
+    """sha256 of every artifact, table and figure under ``results``.
+
+    Logs and ``results/benchmarks/`` (wall times: Snakemake's benchmark files, and timing
+    tables such as imaging's peer timings with their report view) are left out: they are the
+    outputs that are not meant to repeat byte for byte.
+    """
+    results = Path(results)
     return {p.relative_to(results).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(Path(results).rglob("*"))
+            for p in sorted(results.rglob("*"))
             if p.is_file() and p.suffix in {".h5", ".csv", ".png", ".html"}
-            and not p.name.startswith(".")}
+            and not p.name.startswith(".")
+            and p.relative_to(results).parts[0] not in {"benchmarks", "logs"}}
 
 
 def announce(request, message):

@@ -133,7 +133,7 @@ rule imaging_peers:
             subcategory="Segmentation",
         ),
         timing=report(
-            f"{RESULTS}/imaging/peers_timing.tsv",
+            f"{RESULTS}/benchmarks/imaging/peers_timing.tsv",
             caption="../report/imaging_peers_timing.rst",
             category="Chapter 2: imaging",
             subcategory="Segmentation",
