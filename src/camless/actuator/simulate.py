@@ -246,6 +246,25 @@ def _violation(x, prm):
 
 
 @numba.njit(cache=True, error_model="numpy")
+def _step_violation(x, xold, k1, k2, k3, h, prm, stage):
+    """Code of :data:`~camless.actuator.nonlinear.VIOLATIONS` after the RK4 step ``xold -> x``.
+
+    A non-finite state (4) usually means that one of the step's stages left the valid region
+    (the square root of a negative pressure drop): the first stage that did is named instead.
+    ``stage`` is a work array of length 5.
+    """
+    code = _violation(x, prm)
+    if code == 4:
+        for c, kk in ((0.5, k1), (0.5, k2), (1.0, k3)):
+            for j in range(5):
+                stage[j] = xold[j] + c * h * kk[j]
+            sc = _violation(stage, prm)
+            if sc != 0:
+                return sc
+    return code
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _tone(f, amp, x_init, M, prm, tol, min_periods, max_periods, n_harm, Y, srange):
     h = 1.0 / (f * M)
     dphi = 2.0 * math.pi / M
@@ -276,16 +295,7 @@ def _tone(f, amp, x_init, M, prm, tol, min_periods, max_periods, n_harm, Y, sran
                     lo[j] = x[j]
                 if x[j] > hi[j]:
                     hi[j] = x[j]
-            code = _violation(x, prm)
-            if code == 4:
-                # a stage left the region (square root of a negative pressure drop): name it
-                for c, kk in ((0.5, k1), (0.5, k2), (1.0, k3)):
-                    for j in range(5):
-                        stage[j] = xold[j] + c * h * kk[j]
-                    sc = _violation(stage, prm)
-                    if sc != 0:
-                        code = sc
-                        break
+            code = _step_violation(x, xold, k1, k2, k3, h, prm, stage)
             if code != 0:
                 return code, p + 1, err
         if p >= 1:
@@ -357,15 +367,7 @@ def _record_one(f, amp, x_init, h, substeps, n_settle, y_out, prm):
                 xold[j] = x[j]
                 x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
             step += 1
-            code = _violation(x, prm)
-            if code == 4:
-                for c, kk in ((0.5, k1), (0.5, k2), (1.0, k3)):
-                    for j in range(5):
-                        stage[j] = xold[j] + c * h * kk[j]
-                    sc = _violation(stage, prm)
-                    if sc != 0:
-                        code = sc
-                        break
+            code = _step_violation(x, xold, k1, k2, k3, h, prm, stage)
             if code != 0:
                 for j in range(n_rec):
                     y_out[j] = np.nan
