@@ -60,9 +60,16 @@ lint: $(STAMP)
 	  if [ "$(SNAKEFMT_STRICT)" = 1 ]; then exit 1; fi; \
 	  echo "make lint: snakefmt would reformat the rule files above; reported, not enforced: snakefmt 2.1 misplaces rule docstrings (SNAKEFMT_STRICT=1 makes it fail)"; }
 
-## Check every artifact under results/ (HDF5 checksums, whole PNGs); prints the --forcerun line.
+## Check every artifact under results/ (HDF5 checksums, whole PNGs); prints the --forcerun line
+## that rebuilds the damaged ones and the rm line for files no rule writes any more.
+## VERIFY_PROFILE=ci for the smoke workflow's results.
+VERIFY_PROFILE ?= default
 verify: $(STAMP)
-	$(BIN)/python -m camless.verify results
+	@mkdir -p .snakemake
+	$(BIN)/snakemake --workflow-profile workflow/profiles/$(VERIFY_PROFILE) --summary \
+	  > .snakemake/verify-summary.tsv
+	$(BIN)/python -m camless.verify results --summary .snakemake/verify-summary.tsv \
+	  --also-output $(REPORT) --snakemake-args "--workflow-profile workflow/profiles/$(VERIFY_PROFILE)"
 
 ## The smoke workflow through a one-node SLURM on this machine (root; Debian's munge, slurmctld,
 ## slurmd), byte-identical to a local run; prints both times (tools/test-slurm.sh).

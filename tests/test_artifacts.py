@@ -250,3 +250,34 @@ def test_verify_names_damaged_files_and_prints_the_forcerun_line(tmp_path, capsy
     (results / "s/fig.png").unlink()
     assert main([str(results)]) == 0
     assert "all 1 outputs" in capsys.readouterr().out
+
+
+def test_verify_reports_orphans_apart_and_never_forceruns_them(tmp_path, capsys):
+    """A file no rule writes gets the ``rm`` line, not the ``--forcerun`` line."""
+    from camless.verify import main
+
+    results = tmp_path / "results"
+    good = _write(results / "s/good.h5")
+    bad = _write(results / "s/bad.h5")
+    _flip_byte_in_dataset(bad, "f")
+    stale = _write(results / "old/renamed.h5")
+    summary = tmp_path / "summary.tsv"
+    summary.write_text("output_file\tdate\trule\tlog-file(s)\tstatus\tplan\n"
+                       "results/s/good.h5\t-\tr\t\tok\tno update\n"
+                       "results/s/bad.h5\t-\tr\t\tok\tno update\n")
+    assert main([str(results), "--summary", str(summary)]) == 1
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert f"ORPHANED {stale}: no rule of this workflow writes it" in "\n".join(lines)
+    assert f"rm {stale}" in lines
+    assert lines[-1] == f"snakemake --forcerun {bad}"
+    assert str(good) not in "\n".join(lines)
+    bad.unlink()
+    report = results / "report.html"
+    report.write_text("<html></html>")
+    assert main([str(results), "--summary", str(summary),
+                 "--also-output", "results/report.html"]) == 0  # orphans alone do not fail
+    out = capsys.readouterr().out
+    assert "1 orphaned file(s)" in out and "all 2 outputs" in out and "report.html" not in out
+    summary.write_text("not a summary\n")
+    assert main([str(results), "--summary", str(summary)]) == 2
+    assert "not a `snakemake --summary` table" in capsys.readouterr().err

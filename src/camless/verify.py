@@ -6,7 +6,13 @@ chunk (a truncated figure fails); CSV and HTML outputs must be non-empty UTF-8 t
 line per damaged file and, if any, the one ``snakemake --forcerun ...`` line that rebuilds them
 and everything downstream.  Exit status 1 if anything is damaged, 0 otherwise.
 
-Usage: ``python -m camless.verify [RESULTS_DIR] [--snakemake-args "..."]`` (``make verify``).
+With ``--summary FILE`` (the table ``snakemake --summary`` prints; ``make verify`` passes it), a
+file under ``results/`` that no rule of the workflow writes (left by an older camless, or by a
+config with a larger sweep) is reported as orphaned with the ``rm`` line that removes it, and
+never put on the ``--forcerun`` line, which could not rebuild it.  Orphans alone do not fail.
+
+Usage: ``python -m camless.verify [RESULTS_DIR] [--summary FILE] [--snakemake-args "..."]``
+(``make verify``).
 """
 
 from __future__ import annotations
@@ -19,7 +25,8 @@ from pathlib import Path
 
 from camless.artifacts import ArtifactError, verify_artifact
 
-__all__ = ["checked_files", "damaged_files", "forcerun_line", "main"]
+__all__ = ["checked_files", "damaged_files", "forcerun_line", "main", "orphaned_files",
+           "workflow_outputs"]
 
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _PNG_END = b"IEND\xaeB`\x82"
@@ -66,6 +73,27 @@ def damaged_files(results: str | Path) -> list[tuple[Path, str]]:
     return problems
 
 
+def workflow_outputs(summary: str | Path) -> set[str]:
+    """The output paths of a ``snakemake --summary`` table (tab-separated, header
+    ``output_file``), as written there (relative to the working directory)."""
+    summary = Path(summary)
+    lines = summary.read_text(encoding="utf-8").splitlines()
+    header = next((i for i, line in enumerate(lines) if line.startswith("output_file\t")), None)
+    if header is None:
+        raise ArtifactError(f"{summary}: not a `snakemake --summary` table (no 'output_file' "
+                            f"header line)")
+    return {line.split("\t")[0] for line in lines[header + 1:] if line.strip()}
+
+
+def orphaned_files(results: str | Path, outputs: set[str]) -> list[Path]:
+    """Files of :func:`checked_files` that are not in ``outputs`` (paths as in a
+    ``snakemake --summary`` run from the parent of ``results``)."""
+    results = Path(results)
+    return [path for path in checked_files(results)
+            if (Path(results.name) / path.relative_to(results)).as_posix() not in outputs
+            and path.as_posix() not in outputs]
+
+
 def forcerun_line(paths: Iterable[str | Path], extra: str = "") -> str:
     """``snakemake [extra] --forcerun <paths>``: reruns the jobs that make them and all
     downstream."""
@@ -77,6 +105,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="camless verify", description=__doc__.split("\n")[0])
     parser.add_argument("results", nargs="?", default="results",
                         help="folder of the pipeline's outputs (default: results)")
+    parser.add_argument("--summary", default=None,
+                        help="a `snakemake --summary` table: files under RESULTS_DIR that are "
+                             "not in it are reported as orphaned")
+    parser.add_argument("--also-output", action="append", default=[], metavar="PATH",
+                        help="a file that is an output though no rule writes it (the report "
+                             "of `snakemake --report`); repeatable")
     parser.add_argument("--snakemake-args", default="",
                         help="options of your run to repeat in the printed line, e.g. "
                              "'--workflow-profile workflow/profiles/ci'")
@@ -87,16 +121,32 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 1
     checked = len(checked_files(results))
+    try:
+        outputs = workflow_outputs(args.summary) if args.summary else None
+    except (ArtifactError, OSError) as exc:
+        print(f"camless verify: {exc}", file=sys.stderr)
+        return 2
+    if outputs is not None:
+        outputs |= {Path(p).as_posix() for p in args.also_output}
+    orphans = orphaned_files(results, outputs) if outputs is not None else []
     problems = damaged_files(results)
     for path, problem in problems:
         print(f"DAMAGED {problem}" if str(path) in problem else f"DAMAGED {path}: {problem}")
-    if not problems:
-        print(f"camless verify: all {checked} outputs under {results} are whole "
+    for path in orphans:
+        print(f"ORPHANED {path}: no rule of this workflow writes it (left by an older camless, "
+              f"or by another config)")
+    rebuild = [path for path, _ in problems if path not in orphans]
+    if orphans:
+        print(f"camless verify: {len(orphans)} orphaned file(s) under {results}; nothing "
+              f"rebuilds them, remove them with:")
+        print("rm " + " ".join(shlex.quote(str(p)) for p in orphans))
+    if not rebuild:
+        print(f"camless verify: all {checked - len(orphans)} outputs under {results} are whole "
               f"(every HDF5 dataset matches its sha256)")
         return 0
-    print(f"camless verify: {len(problems)} of {checked} outputs damaged; rebuild them and "
-          f"everything downstream with:")
-    print(forcerun_line((p for p, _ in problems), args.snakemake_args))
+    print(f"camless verify: {len(rebuild)} of {checked - len(orphans)} outputs damaged; rebuild "
+          f"them and everything downstream with:")
+    print(forcerun_line(rebuild, args.snakemake_args))
     return 1
 
 
