@@ -54,14 +54,18 @@ def default_targets():
 
 
 def run_small_stages_locally():
-    """Make ``all`` and every ``plot_*`` and ``claims*`` rule local rules.
+    """Make ``all`` and every figure, claims and table stage a local rule.
 
-    On a cluster these second-long, 1-CPU stages then run on the submitting host inside the
-    main Snakemake process, instead of each paying a batch job's start and two parses of this
-    Snakefile (the job and its step); locally nothing changes.  By name, so a new strand's plot
-    and claims rules follow without an edit.  The SLURM profile caps them with ``local-cores``.
+    Local: every ``plot_*``, ``claims*`` and ``report_table_*`` rule, ``coverage`` and the
+    ``*_table`` summaries.  On a cluster these second-long, 1-CPU stages then run on the
+    submitting host inside the main Snakemake process, instead of each paying a batch job's
+    start and two parses of this Snakefile (the job and its step); locally nothing changes.  By
+    name, so a new strand's stages follow without an edit.  The SLURM profile caps them with
+    ``local-cores``.
     """
-    small = [r.name for r in workflow.rules if r.name.startswith(("plot_", "claims"))]
+    small = [r.name for r in workflow.rules
+             if r.name.startswith(("plot_", "claims", "report_table_"))
+             or r.name == "coverage" or r.name.endswith("_table")]
     workflow.localrules("all", *small)
 
 

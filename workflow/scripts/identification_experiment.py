@@ -12,9 +12,11 @@ from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, write_artifact
 from camless.identification.records import records_data
 from camless.identification.synthetic import ExperimentSettings, synthetic_sweep
+from camless.parallel import use_threads
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
+    log.info("numba threads: %d", use_threads(snakemake.threads))
     science = dict(snakemake.params.science)
     loop, ex = science["inner_loop"], science["experiment"]
     nominal = NonlinearActuator.from_table(snakemake.input.table, loop["k_st_A_per_m"],

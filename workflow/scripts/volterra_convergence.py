@@ -7,6 +7,7 @@ import numpy as np
 
 from camless.actuator.simulate import SweepSettings, sine_sweep
 from camless.artifacts import Data, atomic_open, write_artifact
+from camless.parallel import use_threads
 from camless.runlog import stage_log
 from camless.volterra.compare import amplitude_convergence
 from camless.volterra.plant import actuator_from_config
@@ -14,6 +15,7 @@ from camless.volterra.spectra import harmonic_spectra
 from camless.volterra.taylor import polynomial_system
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
+    log.info("numba threads: %d", use_threads(snakemake.threads))
     science = dict(snakemake.params.science)
     vol = science["volterra"]
     cv = vol["convergence"]

@@ -9,10 +9,12 @@ import numpy as np
 from camless.actuator.nonlinear import VIOLATIONS
 from camless.actuator.simulate import SweepSettings, sine_sweep
 from camless.artifacts import Data, write_artifact
+from camless.parallel import use_threads
 from camless.runlog import stage_log
 from camless.volterra.plant import actuator_from_config
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
+    log.info("numba threads: %d", use_threads(snakemake.threads))
     science = dict(snakemake.params.science)
     vol = science["volterra"]
     orifice, amp_mm = science["orifice"], science["amplitude_mm"]

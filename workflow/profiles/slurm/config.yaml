@@ -26,29 +26,70 @@ slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 1
 seconds-between-status-checks: 2
 max-status-checks-per-second: 2
-# The second-long plot_* and claims* stages (and `all`) are local rules (Snakefile,
-# run_small_stages_locally): they run on this host in the main Snakemake process, one at a time,
-# instead of each paying a batch job's start and two parses of the Snakefile.
-local-cores: 1
-# Chains of short stages (each needs the previous one's output) run as one group job each: the
-# executor adds 10 s to its polling interval after every round in which nothing finished, so
-# every link of a chain submitted on its own waits up to ~12 s to be seen; inside a group job
-# the links follow each other at once.  Only chains: independent stages stay separate jobs, so a
-# larger cluster still runs them in parallel.  A group job is at most 2 CPUs wide (local scope:
-# per submission, not for the whole run).
+# The second-long plot_*, claims*, report_table_* stages, coverage and the *_table summaries
+# (and `all`) are local rules (Snakefile, run_small_stages_locally): they run on this host in
+# the main Snakemake process, two at a time, instead of each paying a batch job's start and
+# two parses of the Snakefile.
+local-cores: 2
+# Group jobs.  Every stage of this workflow computes for seconds, while a batch job costs
+# about 5 s before its stage starts (sbatch, the job's Snakemake, its srun step's Snakemake)
+# and the executor adds 10 s to its polling interval after every round in which nothing
+# finished.  So each strand's chain of stages runs as one group job (its links follow each
+# other at once), and the points of a sweep go in bundles
+# (group-components below: up to that many independent points in one job).  A larger sweep
+# still spreads over the cluster: 100 sensitivity batches are 25 jobs (which is why the stages
+# that gather a sweep, volterra_errors and volterra_orifice, are a group of their own).
+# Strands are separate groups, so they run in parallel; engine_study is its own group because
+# with engine.twozone.eta_source: imaging it waits for the imaging chain, which waits for the
+# engine chain.  A group job is 1 CPU wide (resources below, local scope: per submission), so
+# its stages run one after another.
 groups:
   actuator_linearization: actuator_chain
   actuator_h1: actuator_chain
   engine_reference: engine_chain
   engine_calibration: engine_chain
+  engine_eta_sweep: engine_chain
+  engine_study: engine_studies
+  engine_sensitivity: engine_sweep
+  imaging_frames: imaging_chain
+  imaging_segmentation: imaging_chain
+  imaging_peers: imaging_chain
+  imaging_eta_calibration: imaging_chain
   identification_experiment: identification_chain
   identification_harmonics: identification_chain
   identification_fit: identification_chain
   identification_spectra: identification_chain
+  identification_gfrf: identification_chain
+  control_designs: control_chain
+  control_run: control_chain
+  control_order_sweep: control_chain
+  control_error_gfrf: control_chain
+  volterra_gfrf: volterra_analytic
+  volterra_spectra: volterra_analytic
+  volterra_convergence: volterra_sweeps
+  volterra_sweep: volterra_sweeps
+  volterra_errors: volterra_checks
+  volterra_orifice: volterra_checks
+group-components:
+  engine_studies: 8
+  engine_sweep: 4
+  volterra_analytic: 2
+  volterra_sweeps: 8
+  volterra_checks: 2
 resources:
-  cpus_per_task: 2
+  cpus_per_task: 1
 set-resource-scopes:
   cpus_per_task: local
+# One CPU per batch job, the numba sweeps included (their rules ask 2 threads for a local run):
+# on a cluster the parallelism is in the jobs, and 1-CPU jobs fill any free core.  With 2-CPU
+# jobs in the queue, SLURM's first-in-first-out main scheduler holds every later job until two
+# cores are free at once (backfill looks only every 30 s by default), and on a small node the
+# strands then run one after another.  The threads of a job follow its allocation (the scripts
+# call camless.parallel.use_threads); the artifacts are the same bits on 1 thread as on 2.
+set-threads:
+  volterra_sweep: 1
+  volterra_convergence: 1
+  identification_experiment: 1
 default-resources:
   # evaluated per job; empty = not passed to sbatch (see the head of this file)
   slurm_account: "__import__('os').environ.get('CAMLESS_SLURM_ACCOUNT', '')"
@@ -70,21 +111,19 @@ set-resources:
     runtime: 5
     mem_mb: 500
   # Volterra strand: the literal Carleman check (780 x 780 solves) and the numba sine sweeps
-  # (2 threads); every other volterra rule fits the defaults.
+  # (1 thread here, set-threads above); every other volterra rule fits the defaults.
   volterra_gfrf:
     runtime: 10
     mem_mb: 2000
   volterra_sweep:
     runtime: 10
     mem_mb: 1000
-    cpus_per_task: 2
   volterra_spectra:
     runtime: 10
     mem_mb: 1000
   volterra_convergence:
     runtime: 10
     mem_mb: 1000
-    cpus_per_task: 2
   # Engine strand: Cantera reference, least-squares calibration (tens of model runs), one job
   # per valve-timing study and per sensitivity batch (one maximum lift x every ramp).
   engine_reference:
@@ -107,12 +146,11 @@ set-resources:
   imaging_peers:
     runtime: 10
     mem_mb: 1000
-  # Identification strand: the 300-tone RK4 records (2 numba threads, ~10 MB of samples); the
+  # Identification strand: the 300-tone RK4 records (numba, ~10 MB of samples); the
   # other identification rules fit the defaults.
   identification_experiment:
     runtime: 10
     mem_mb: 1000
-    cpus_per_task: 2
   # Control strand: the design stage solves the LMIs (Clarabel, ~5 s) and RC/margin grids; each
   # closed-loop run is < 1 s of numba but holds 15 s x 10 kHz traces; the order sweep re-designs
   # and runs N = 1..6 (~30 s); the error-GFRF stage runs two smooth-orifice loops.
