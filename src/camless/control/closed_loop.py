@@ -12,8 +12,22 @@ the plant equations, so that a perturbed model's parameters reach the same code.
 the valid region (:data:`camless.actuator.nonlinear.VIOLATIONS`); a run that leaves it stops with
 the code, never silently continued.
 
+The robust repetitive controller (4.27), a
+:class:`camless.control.repetitive.RepetitiveController`, runs in its own kernel
+:func:`_rc_loop` (chosen by :func:`simulate` from the controller's type) that uses the RC's
+structure instead of its ``L + m + n_M``-state realization: a ring buffer of the delay-line
+signal ``w = e + Q z^-L w``, the ``2m + 1`` binomial taps of ``Q`` (applied twice: in the delay
+loop and on the way to ``M``) and ``M_c`` of :meth:`~RepetitiveController.m_causal_tf` as a
+direct-form difference equation.  The loop is the one whose eigenvalues
+:func:`camless.control.design.closed_loop_eigenvalues` computes: the RC acts on the inner-loop
+plant directly, ``u = C(z) e``, no stabilizer (the inner loop is stable).  The plant's hold
+interval, the sensor model and the valid-region checks are shared with :func:`_loop`.
+
 Reference path, :func:`simulate_reference`: the same controller in Python, the plant by
-``solve_ivp`` (DOP853, tight tolerances) on each hold interval, so that the ZOH is exact.
+``solve_ivp`` (DOP853, tight tolerances) on each hold interval, so that the ZOH is exact.  For
+the RC the controller is its dense state-space realization
+:meth:`~camless.control.repetitive.RepetitiveController.matrices` (``x_c' = A x_c + B e``,
+``u = C x_c + D e``): an independent second computation of the fast kernel's delay line.
 """
 
 from __future__ import annotations
@@ -25,9 +39,10 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from camless.actuator.simulate import _rhs, _rk4_stages, _violation
+from camless.actuator.simulate import _rhs, _rk4_stages, _step_violation
 from camless.control.design import Controller
 from camless.control.exosystem import Reference
+from camless.control.repetitive import RepetitiveController
 
 __all__ = ["ClosedLoopResult", "Sensor", "simulate", "simulate_reference"]
 
@@ -88,6 +103,37 @@ class ClosedLoopResult:
 
 
 @numba.njit(cache=True, error_model="numpy")
+def _measure(y, noise_k, q_step, q_low, q_high):
+    """Sensor: ``y`` plus noise, then clipped to ``[q_low, q_high]`` and quantized (``q_step``
+    0: ideal)."""
+    ym = y + noise_k
+    if q_step > 0.0:
+        ym = min(max(ym, q_low), q_high)
+        ym = q_low + q_step * math.floor((ym - q_low) / q_step + 0.5)
+    return ym
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _hold(x, uu, h, n_sub, prm, srange, xold, stage):
+    """The plant over one hold interval with ``u = uu`` [m]: ``n_sub`` RK4 steps of the
+    actuator's own ``_rhs``, the state range in ``srange`` updated, the valid region checked after
+    every step (:func:`camless.actuator.simulate._step_violation`).  Returns the code (0: valid)."""
+    for _ in range(n_sub):
+        k1, k2, k3, k4 = _rk4_stages(x, uu, uu, uu, h, prm)
+        for j in range(5):
+            xold[j] = x[j]
+            x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            if x[j] < srange[0, j]:
+                srange[0, j] = x[j]
+            if x[j] > srange[1, j]:
+                srange[1, j] = x[j]
+        code = _step_violation(x, xold, k1, k2, k3, h, prm, stage)
+        if code != 0:
+            return code
+    return 0
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
           Phi, Gam, Cp, Lo, rot_k, has_int, dc_gain, wgrid, Kx, Kim,
           y_out, ym_out, u_out, srange):
@@ -102,16 +148,14 @@ def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
     G = wgrid.size
     h = dt / n_sub
     xold = np.empty(5)
+    stage = np.empty(5)
     for j in range(5):
         srange[0, j] = x[j]
         srange[1, j] = x[j]
     for k in range(r.size):
         # ---- measurement and tracking error (controller works in mm)
         y = x[0]
-        ym = y + noise[k]
-        if q_step > 0.0:
-            ym = min(max(ym, q_low), q_high)
-            ym = q_low + q_step * math.floor((ym - q_low) / q_step + 0.5)
+        ym = _measure(y, noise[k], q_step, q_low, q_high)
         y_out[k] = y
         ym_out[k] = ym
         e = (r[k] - ym) * 1e3
@@ -164,20 +208,97 @@ def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
         for j in range(n):
             xh[j] = xh_new[j]
         # ---- plant over the hold interval: n_sub RK4 steps of the actuator's own rhs
-        uu = u * 1e-3
-        for _ in range(n_sub):
-            k1, k2, k3, k4 = _rk4_stages(x, uu, uu, uu, h, prm)
-            for j in range(5):
-                xold[j] = x[j]
-                x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-                if x[j] < srange[0, j]:
-                    srange[0, j] = x[j]
-                if x[j] > srange[1, j]:
-                    srange[1, j] = x[j]
-            code = _violation(x, prm)
-            if code != 0:
-                return code, k + 1
+        code = _hold(x, u * 1e-3, h, n_sub, prm, srange, xold, stage)
+        if code != 0:
+            return code, k + 1
     return 0, r.size
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _rc_loop(prm, x_init, dt, n_sub, r, noise, q_step, q_low, q_high,
+             L, q_taps, lag_r, gain, m_num, m_den, y_out, ym_out, u_out, srange):
+    """Sampled-data loop of the robust RC (4.27), ``u = C(z) e`` on the plant.
+
+    ``w_k = e_k + sum_j q_j w_{k-(L-m)-j}`` (``Q z^-L`` with the causal binomial taps ``q_j``,
+    j = 0..2m), kept in a ring buffer of ``L + m + 1`` values; ``v_k = sum_j q_j
+    w_{k-lag_r-j}`` (``Q_c z^-(L - delta)``, ``lag_r = L - delta``); ``u_k = K_r M_c v_k`` with
+    ``M_c = sum m_num_i z^-i / sum m_den_i z^-i`` in transposed direct form II.  All in mm.
+    """
+    m2 = q_taps.size  # 2m + 1
+    mq = (m2 - 1) // 2
+    S = L + mq + 1
+    buf = np.zeros(S)
+    nb = m_num.size
+    s_m = np.zeros(nb)  # DF-II-T state of M_c (last entry stays 0)
+    x = x_init.copy()
+    h = dt / n_sub
+    xold = np.empty(5)
+    stage = np.empty(5)
+    for j in range(5):
+        srange[0, j] = x[j]
+        srange[1, j] = x[j]
+    p = 0  # ring position of w_k
+    for k in range(r.size):
+        y = x[0]
+        ym = _measure(y, noise[k], q_step, q_low, q_high)
+        y_out[k] = y
+        ym_out[k] = ym
+        e = (r[k] - ym) * 1e3
+        # ---- delay loop: w_k = e_k + Q z^-L w (lags L-m .. L+m, all in the past)
+        acc = e
+        i = p - (L - mq)
+        if i < 0:
+            i += S
+        for j in range(m2):
+            acc += q_taps[j] * buf[i]
+            i -= 1
+            if i < 0:
+                i += S
+        buf[p] = acc
+        # ---- v_k = Q_c z^-(L - delta) w (lag_r >= 0: may use w_k itself)
+        v = 0.0
+        i = p - lag_r
+        if i < 0:
+            i += S
+        for j in range(m2):
+            v += q_taps[j] * buf[i]
+            i -= 1
+            if i < 0:
+                i += S
+        # ---- M_c (transposed direct form II, m_den[0] = 1)
+        out = m_num[0] * v + s_m[0]
+        for j in range(nb - 1):
+            s_m[j] = m_num[j + 1] * v - m_den[j + 1] * out + s_m[j + 1]
+        u = gain * out
+        u_out[k] = u * 1e-3
+        p += 1
+        if p == S:
+            p = 0
+        # ---- plant over the hold interval
+        code = _hold(x, u * 1e-3, h, n_sub, prm, srange, xold, stage)
+        if code != 0:
+            return code, k + 1
+    return 0, r.size
+
+
+def _rc_arrays(rc: RepetitiveController):
+    """Kernel arguments of :func:`_rc_loop`: ``L``, binomial taps, ``L - delta``, ``K_r`` and
+    ``M_c``'s coefficients in powers of ``z^-1``, normalized to ``den[0] = 1``."""
+    from scipy.stats import binom
+
+    L, m, d = rc.period_samples, rc.q_order, rc.delta
+    if L - m < 1 or d < m or d > L:
+        raise ValueError(f"RC kernel needs m < L and m <= delta <= L, got L = {L}, m = {m}, "
+                         f"delta = {d}")
+    num, den = rc.m_causal_tf()
+    n = max(num.size, den.size)
+    num = np.concatenate([np.zeros(n - num.size), num])  # equal degree: z^-i coefficients
+    den = np.concatenate([np.zeros(n - den.size), den])
+    if den[0] == 0.0:
+        raise ValueError("RC kernel: M_c is not proper")
+    taps = binom.pmf(np.arange(2 * m + 1), 2 * m, 0.5)
+    return (int(L), np.ascontiguousarray(taps), int(L - d), float(rc.gain),
+            np.ascontiguousarray(num / den[0]), np.ascontiguousarray(den / den[0]))
 
 
 def _controller_arrays(ctrl: Controller):
@@ -198,7 +319,7 @@ def _sensor_arrays(sensor: Sensor | None, K: int):
     return noise, sensor.step_m, sensor.low_m, sensor.high_m
 
 
-def simulate(model, ctrl: Controller, reference: Reference, *, n_sub: int,
+def simulate(model, ctrl: Controller | RepetitiveController, reference: Reference, *, n_sub: int,
              sensor: Sensor | None = None, duration_s: float | None = None,
              x_init=None) -> ClosedLoopResult:
     """Run the sampled-data closed loop on a nonlinear actuator model.
@@ -209,9 +330,13 @@ def simulate(model, ctrl: Controller, reference: Reference, *, n_sub: int,
         Any object with ``kernel_parameters()`` and ``loop.x_peq`` (a
         :class:`camless.actuator.nonlinear.NonlinearActuator` or a perturbed model sharing
         :func:`camless.actuator.simulate._rhs`).
-    ctrl : Controller
+    ctrl : Controller or RepetitiveController
+        An internal-model design (kernel :func:`_loop`) or the robust RC (4.27) (kernel
+        :func:`_rc_loop`, ``u = C(z) e`` on the plant, as in
+        :func:`camless.control.design.closed_loop_eigenvalues`).
     reference : Reference
-        Absolute reference (4.28); the loop tracks ``r - x_peq``.
+        Absolute reference (4.28); the loop tracks ``r - x_peq``.  The RC ignores ``omega_1``:
+        its period ``L`` is fixed at design.
     n_sub : int
         RK4 steps per control sample (plant rate = n_sub / dt).
     sensor : Sensor, optional
@@ -235,18 +360,25 @@ def simulate(model, ctrl: Controller, reference: Reference, *, n_sub: int,
     u = np.full(K, np.nan)
     sr = np.zeros((2, 5))
     x0 = np.zeros(5) if x_init is None else np.asarray(x_init, dtype=float).copy()
-    status, n_valid = _loop(model.kernel_parameters(), x0, float(ctrl.dt_s), int(n_sub),
-                            r, omega, noise, q_step, q_low, q_high, *_controller_arrays(ctrl),
-                            y, ym, u, sr)
+    if isinstance(ctrl, RepetitiveController):
+        status, n_valid = _rc_loop(model.kernel_parameters(), x0, float(ctrl.dt_s), int(n_sub),
+                                   r, noise, q_step, q_low, q_high, *_rc_arrays(ctrl),
+                                   y, ym, u, sr)
+    else:
+        status, n_valid = _loop(model.kernel_parameters(), x0, float(ctrl.dt_s), int(n_sub),
+                                r, omega, noise, q_step, q_low, q_high,
+                                *_controller_arrays(ctrl), y, ym, u, sr)
     return ClosedLoopResult(t=t, r=r, y=y, e=r - y, u=u, y_measured=ym,
                             frequency_hz=omega / (2 * np.pi), status=int(status),
                             n_valid=int(n_valid), state_min=sr[0], state_max=sr[1])
 
 
-def simulate_reference(model, ctrl: Controller, reference: Reference, duration_s: float, *,
-                       rtol: float = 1e-11) -> ClosedLoopResult:
-    """Reference integrator: the controller in Python (frozen realization per sample) and the plant
-    by ``solve_ivp(DOP853)`` over each hold interval with ``u`` constant (exact ZOH).
+def simulate_reference(model, ctrl: Controller | RepetitiveController, reference: Reference,
+                       duration_s: float, *, rtol: float = 1e-11) -> ClosedLoopResult:
+    """Reference integrator: the controller in Python as its realization ``(A_c, B_c, C_c, D_c)``
+    (``x_c' = A_c x_c + B_c e``, ``u = C_c x_c + D_c e``; frozen per sample for an internal-model
+    design, the dense ``L + m + n_M``-state :meth:`RepetitiveController.matrices` for the RC) and
+    the plant by ``solve_ivp(DOP853)`` over each hold interval with ``u`` constant (exact ZOH).
 
     The plant's right-hand side is the same compiled ``_rhs`` (called from Python).
     """
@@ -257,17 +389,24 @@ def simulate_reference(model, ctrl: Controller, reference: Reference, duration_s
     omega = reference.omega(t)
     x = np.zeros(5)
     atol = rtol * np.array([1e-3, 0.1, 1e6, 1e-3, 0.1])
-    nim = ctrl.internal_model.n_states
-    xc = np.zeros(nim + ctrl.Phi.shape[0])
+    fixed = None
+    if isinstance(ctrl, RepetitiveController):
+        from scipy.sparse import csr_array
+
+        Ac, Bc, Cc, Dc = ctrl.matrices()
+        fixed = csr_array(Ac), Bc, Cc, Dc  # the same realization, stored sparse (speed only)
+    xc = np.zeros((fixed[0] if fixed is not None else ctrl.matrices(omega[0])[0]).shape[0])
     y = np.empty(K)
     u = np.empty(K)
     for k in range(K):
         y[k] = x[0]
         e = (r[k] - x[0]) * 1e3
-        Ac, Bc, Cc, _ = ctrl.matrices(omega[k])
-        uk = float(Cc[0] @ xc)
+        Ac, Bc, Cc, Dc = fixed if fixed is not None else ctrl.matrices(omega[k])
+        uk = float(Cc[0] @ xc + Dc[0, 0] * e)
         u[k] = uk * 1e-3
         xc = Ac @ xc + Bc[:, 0] * e
+        if uk == 0.0 and not x.any():
+            continue  # at rest with no input (the RC before its delay line fills): stays there
         sol = solve_ivp(lambda _t, z, uu=uk * 1e-3: np.array(_rhs(*z, uu, prm)),
                         (t[k], t[k] + ctrl.dt_s), x, method="DOP853", rtol=rtol, atol=atol)
         x = sol.y[:, -1]

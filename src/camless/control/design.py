@@ -30,6 +30,7 @@ from camless.control.design_model import DesignModel
 from camless.control.internal_model import InternalModel
 
 __all__ = ["Controller", "DesignError", "Margins", "augmented", "closed_loop_eigenvalues",
+           "closed_loop_matrix",
            "loop_response", "margins", "observer_gain", "pole_placement_design"]
 
 
@@ -184,13 +185,15 @@ def pole_placement_design(model: DesignModel, internal_model: InternalModel, ome
     return ctrl
 
 
-def closed_loop_eigenvalues(ctrl: Controller, omega: float, Phi_p: np.ndarray,
-                            Gamma_p: np.ndarray, C_p: np.ndarray) -> np.ndarray:
-    """Eigenvalues of the sampled-data loop: plant ``(Phi_p, Gamma_p, C_p)`` (ZOH, mm units)
-    with the frozen controller at ``omega``, unity feedback ``e = r - y``.
+def closed_loop_matrix(ctrl: Controller, omega: float, Phi_p: np.ndarray, Gamma_p: np.ndarray,
+                       C_p: np.ndarray) -> np.ndarray:
+    """System matrix of the sampled-data loop, state ``[x_plant, x_c]``: plant
+    ``(Phi_p, Gamma_p, C_p)`` (ZOH, mm units), the frozen controller at ``omega`` acting on it
+    directly, ``u = C_c x_c + D_c e``, unity feedback ``e = r - y`` (no other loop).
 
     ``ctrl`` is anything with ``matrices(omega) -> (A_c, B_c, C_c, D_c)``: a :class:`Controller`
     or a :class:`camless.control.repetitive.RepetitiveController` (whose ``D_c`` may be nonzero).
+    This is the loop :func:`camless.control.closed_loop.simulate` runs on the nonlinear plant.
     """
     Ac, Bc, Cc, Dc = ctrl.matrices(omega)
     n, m = Phi_p.shape[0], Ac.shape[0]
@@ -199,7 +202,13 @@ def closed_loop_eigenvalues(ctrl: Controller, omega: float, Phi_p: np.ndarray,
     A[:n, n:] = Gamma_p @ Cc
     A[n:, :n] = -Bc @ C_p
     A[n:, n:] = Ac
-    return np.linalg.eigvals(A)
+    return A
+
+
+def closed_loop_eigenvalues(ctrl: Controller, omega: float, Phi_p: np.ndarray,
+                            Gamma_p: np.ndarray, C_p: np.ndarray) -> np.ndarray:
+    """Eigenvalues of the sampled-data loop :func:`closed_loop_matrix`."""
+    return np.linalg.eigvals(closed_loop_matrix(ctrl, omega, Phi_p, Gamma_p, C_p))
 
 
 def loop_response(ctrl: Controller, omega: float, Phi_p, Gamma_p, C_p, f_hz) -> np.ndarray:
