@@ -119,3 +119,40 @@ def test_rc_does_not_keep_the_nonstationary_error_down(sharp_runs):
     assert m_rc.max_error_m > 5 * m_tv.max_error_m
     assert m_rc.max_error_m > 20 * m_st.max_error_m
     assert m_rc.max_error_m > 0.5e-3
+
+
+def test_rc_claims_from_the_runs(sharp_runs):
+    """The claims stage's function on these runs: every RC claim holds, with the values above."""
+    from camless.control.claims import rc_against_internal_models
+
+    mx = {k: v[0].max_error_m for k, v in sharp_runs.items()}
+    out = rc_against_internal_models(mx["stationary", "repetitive"], mx["stationary", "low_order"],
+                                     mx["stationary", "high_order"],
+                                     mx["nonstationary", "repetitive"],
+                                     mx["nonstationary", "tv_low_order"])
+    assert all(ok for _, ok in out.values())
+    assert out["rc_stationary_reduces_error"][0] > 75.0           # measured ~84 %
+    assert -10.0 < out["rc_stationary_like_high_order"][0] < 0.0  # RC ~8 points short
+    assert out["rc_fails_nonstationary"][0] > 5.0                 # measured ~9x
+    # the claim can fail: the RC's nonstationary error (1.28 mm) in place of its stationary one
+    # does not beat the low-order IM
+    worse = rc_against_internal_models(mx["nonstationary", "repetitive"],
+                                       mx["stationary", "low_order"],
+                                       mx["stationary", "high_order"], 1.0, 1.0)
+    assert not worse["rc_stationary_reduces_error"][1]
+
+
+def test_rc_round_trip_through_the_design_artifact(designs, tmp_path):
+    """control_run_rc rebuilds the RC from design_repetitive.h5: the same controller."""
+    from camless.artifacts import read_artifact, write_artifact
+    from camless.control.repetitive import repetitive_data, repetitive_from_artifact
+
+    rc = designs["repetitive"]
+    path = tmp_path / "design_repetitive.h5"
+    write_artifact(path, stage="control_designs", params={}, code_sha256="0",
+                   data=repetitive_data(rc))
+    back = repetitive_from_artifact(read_artifact(path, stage="control_designs"))
+    f = np.linspace(0.05, 200.0, 57)
+    np.testing.assert_array_equal(back.frequency_response(f), rc.frequency_response(f))
+    for a, b in zip(back.matrices(), rc.matrices(), strict=True):
+        np.testing.assert_array_equal(a, b)

@@ -19,6 +19,8 @@ CTL_DESIGN = f"{RESULTS}/control/design_{{}}.h5"
 CTL_IDENTIFIED = ({"identified": f"{RESULTS}/identification/identified.h5"}
                   if CTL["design_model"] == "identified" else {})
 CTL_RUN = f"{RESULTS}/control/run_{{}}_{{}}.h5"
+# robust RC (4.27) on the simulation plant, both references (no figure: the thesis shows none)
+CTL_RC_RUN = f"{RESULTS}/control/rc_run_simulation_{{}}.h5"
 
 
 wildcard_constraints:
@@ -77,6 +79,30 @@ rule control_run:
         "../envs/camless.yaml"
     script:
         "../scripts/control_run.py"
+
+
+rule control_run_rc:
+    """Sampled-data closed loop of the robust RC (4.27) on the simulation plant, u = C(z) e (ring-buffer delay line), reference (4.28); errors after the transient, first-period error, DFTs"""
+    message:
+        "Control: robust RC on the simulation plant, {wildcards.ctl_case} reference"
+    input:
+        table=ACT["table"],
+        rc=CTL_DESIGN.format("repetitive"),
+    output:
+        f"{RESULTS}/control/rc_run_simulation_{{ctl_case}}.h5",
+    params:
+        science=lambda wc: {**CTL_SCIENCE, "case": wc.ctl_case,
+                            "control": pick(CTL, "orifice", "sample_rate_Hz", "plant_substeps",
+                                            "reference", "spectra")},
+        code=code_hash("control_run_rc.py"),
+    log:
+        log_path("control", "rc_run_simulation_{ctl_case}"),
+    benchmark:
+        bench_path("control", "rc_run_simulation_{ctl_case}")
+    conda:
+        "../envs/camless.yaml"
+    script:
+        "../scripts/control_run_rc.py"
 
 
 rule control_order_sweep:
@@ -186,11 +212,12 @@ for _fig, (_name, _inputs) in _CTL_FIGS.items():
 
 
 rule claims_control:
-    """Claims of secs. 4.3.2-4.4.2 (max-error reductions, order sweep, RC peaks) from the artifacts"""
+    """Claims of secs. 4.3.2-4.4.2 (max-error reductions, order sweep, RC peaks and RC runs) from the artifacts"""
     message:
         "Control: thesis claims of chapter 4 from the artifacts"
     input:
         runs=[CTL_RUN.format(p, c) for p in CTL_PLANTS for c in CTL_CASE_DESIGNS],
+        rc_runs=[CTL_RC_RUN.format(c) for c in CTL_CASE_DESIGNS],
         sweep=rules.control_order_sweep.output[0],
         rc=CTL_DESIGN.format("repetitive"),
         low=CTL_DESIGN.format("low_order"),
@@ -211,6 +238,7 @@ rule claims_control:
 
 ALL_TARGETS.extend(rules.control_designs.output)
 ALL_TARGETS.extend(CTL_RUN.format(p, c) for p in CTL_PLANTS for c in CTL_CASE_DESIGNS)
+ALL_TARGETS.extend(CTL_RC_RUN.format(c) for c in CTL_CASE_DESIGNS)
 ALL_TARGETS.extend(rules.control_order_sweep.output)
 ALL_TARGETS.extend(rules.control_error_gfrf.output)
 ALL_TARGETS.extend(f"{RESULTS}/control/{n}.png" for n, _ in _CTL_FIGS.values())

@@ -19,6 +19,7 @@ from camless.control.design import (
     controller_data,
     margins,
 )
+from camless.control.repetitive import repetitive_data
 from camless.runlog import stage_log
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
@@ -40,7 +41,6 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         data = {}
         if name == "repetitive":
             G_true = Phi_p, Gam_p, C_p
-            from camless.control.repetitive import RepetitiveController  # noqa: F401
             z = np.exp(2j * np.pi * f * dt)
             X = np.linalg.solve(z[:, None, None] * np.eye(5) - Phi_p,
                                 np.broadcast_to(Gam_p, (z.size, 5, 1)))
@@ -59,13 +59,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                 L = ctrl.frequency_response(f) * Gt
                 mg = margins(f, L)
             data = {
-                "rc/period_samples": Data(ctrl.period_samples, "1", "L of (4.27)"),
-                "rc/gain": Data(ctrl.gain, "1", "K_r of (4.27)"),
-                "rc/q_order": Data(ctrl.q_order, "1", "Q = cos(theta/2)^(2m), m"),
-                "rc/delta": Data(ctrl.delta, "1", "z^delta of (4.27)"),
-                "rc/zeros_reflected": Data(ctrl.zeros_reflected, "1",
-                                           "ZOH zeros not cancelled (ZPETC)"),
-                "rc/zeros_cancelled": Data(ctrl.zeros_cancelled, "1", "ZOH zeros cancelled"),
+                **repetitive_data(ctrl),
                 "analysis/small_gain_index": Data(sgi, "1",
                                                   "max |Q (1 - K_r M G)| (< 1: stable)"),
                 "analysis/eigenvalues": Data(ev[np.argsort(-np.abs(ev))][None, :], "1",

@@ -34,7 +34,8 @@ from scipy.stats import binom
 
 from camless.control.design_model import DesignModel
 
-__all__ = ["RepetitiveController", "binomial_order", "discrete_zeros", "repetitive_design"]
+__all__ = ["RepetitiveController", "binomial_order", "discrete_zeros", "repetitive_data",
+           "repetitive_design", "repetitive_from_artifact"]
 
 
 def discrete_zeros(Phi, Gamma, C) -> np.ndarray:
@@ -201,3 +202,39 @@ def repetitive_design(model: DesignModel, dt_s: float, period_s: float, gain: fl
                                 zeros_cancelled=zs[ok], zeros_reflected=zs[~ok], Phi=Phi,
                                 Gamma=Gamma, C=model.C,
                                 design_model=f"{model.name}:{model.sha256}")
+
+
+def repetitive_data(rc: RepetitiveController, prefix: str = "rc/") -> dict:
+    """The RC's ingredients as :class:`camless.artifacts.Data` (``prefix`` + name), enough for
+    :func:`repetitive_from_artifact` to rebuild it."""
+    from camless.artifacts import Data
+
+    d = {
+        "dt": Data(rc.dt_s, "s", "controller sample time"),
+        "period_samples": Data(rc.period_samples, "1", "L of (4.27)"),
+        "gain": Data(rc.gain, "1", "K_r of (4.27)"),
+        "q_order": Data(rc.q_order, "1", "Q = cos(theta/2)^(2m), m"),
+        "delta": Data(rc.delta, "1", "z^delta of (4.27)"),
+        "zeros_reflected": Data(rc.zeros_reflected, "1", "ZOH zeros not cancelled (ZPETC)"),
+        "zeros_cancelled": Data(rc.zeros_cancelled, "1", "ZOH zeros cancelled"),
+        "Phi": Data(rc.Phi, "1", "design model ZOH Phi"),
+        "Gamma": Data(rc.Gamma, "scaled state per mm", "design model ZOH Gamma"),
+        "C": Data(rc.C, "mm per scaled state", "design model output row"),
+        "design_model": Data(rc.design_model, "", "design model name:sha256"),
+    }
+    return {prefix + k: v for k, v in d.items()}
+
+
+def repetitive_from_artifact(art, prefix: str = "rc/") -> RepetitiveController:
+    """Rebuild a :class:`RepetitiveController` from an artifact written with
+    :func:`repetitive_data`."""
+    g = lambda k: art[prefix + k]  # noqa: E731
+    dm = g("design_model")
+    return RepetitiveController(
+        dt_s=float(g("dt")), period_samples=int(g("period_samples")), gain=float(g("gain")),
+        q_order=int(g("q_order")), delta=int(g("delta")),
+        zeros_cancelled=np.atleast_1d(np.asarray(g("zeros_cancelled"))).astype(complex),
+        zeros_reflected=np.atleast_1d(np.asarray(g("zeros_reflected"))).astype(complex),
+        Phi=np.atleast_2d(g("Phi")), Gamma=np.asarray(g("Gamma")).reshape(-1, 1),
+        C=np.asarray(g("C")).reshape(1, -1),
+        design_model=dm.decode() if isinstance(dm, bytes) else str(dm))

@@ -62,6 +62,7 @@ groups:
   identification_gfrf: identification_chain
   control_designs: control_chain
   control_run: control_chain
+  control_run_rc: control_chain
   control_order_sweep: control_chain
   control_error_gfrf: control_chain
   volterra_gfrf: volterra_analytic
@@ -160,6 +161,9 @@ set-resources:
   control_run:
     runtime: 10
     mem_mb: 2000
+  control_run_rc:
+    runtime: 10
+    mem_mb: 1000
   control_order_sweep:
     runtime: 15
     mem_mb: 2000
