@@ -154,7 +154,8 @@ set-resources:
     mem_mb: 1000
   # Control strand: the design stage solves the LMIs (Clarabel, ~5 s) and RC/margin grids; each
   # closed-loop run is < 1 s of numba but holds 15 s x 10 kHz traces; the order sweep re-designs
-  # and runs N = 1..6 (~30 s); the error-GFRF stage runs two smooth-orifice loops.
+  # and runs N = 1..6 (~30 s); the error-GFRF stage runs two smooth-orifice loops; the RC run
+  # is < 1 s (ring-buffer kernel) with one trace per dataset.
   control_designs:
     runtime: 10
     mem_mb: 2000
