@@ -7,6 +7,10 @@
    same RK4 of ``camless.actuator.simulate._rhs``) and in scipy ``solve_ivp`` (LSODA per hold
    interval, the controller's ZOH exact).  Both baselines are timed on 1.5 s and scaled to 15 s.
 2. Every LMI of the scheduled designs (target <= 20 s together).
+3. The 5 s stationary run of the robust RC (4.27) on the sharp-orifice plant (ring-buffer kernel
+   ``camless.control.closed_loop._rc_loop``) beside the dense-realization reference
+   ``simulate_reference`` (the ``L + m + n_M``-state ``matrices()`` per sample and DOP853 per
+   hold interval), timed on 0.3 s and scaled to 5 s.
 """
 
 from __future__ import annotations
@@ -26,11 +30,12 @@ from camless.actuator.nonlinear import NonlinearActuator  # noqa: E402
 from camless.actuator.params import InnerLoop, load_table_3_1  # noqa: E402
 from camless.actuator.simulate import _rhs  # noqa: E402
 from camless.control import cases  # noqa: E402
-from camless.control.closed_loop import simulate  # noqa: E402
+from camless.control.closed_loop import simulate, simulate_reference  # noqa: E402
 from camless.control.design_model import analytic_design_model  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 SHORT_S = 1.5
+RC_SHORT_S = 0.3
 
 
 def _setup():
@@ -100,6 +105,20 @@ def solve_ivp_run(model, ctrl, ref, T):
     return x
 
 
+def rc_benchmark(model, cfg, dm) -> None:
+    """Item 3: the RC's ring-buffer kernel beside its dense-realization reference."""
+    n_sub = cfg["plant_substeps"]["sharp"]
+    rc, _ = cases.design("repetitive", dm, cfg)
+    ref = cases.reference(cfg, "stationary")
+    ours = best_time(lambda: simulate(model, rc, ref, n_sub=n_sub), repeat=3)
+    t0 = time.perf_counter()
+    simulate_reference(model, rc, ref, RC_SHORT_S)
+    t_ref = (time.perf_counter() - t0) * ref.duration_s / RC_SHORT_S
+    report(f"{ref.duration_s:g} s stationary robust RC closed loop (L = {rc.period_samples}, "
+           f"{rc.matrices()[0].shape[0]} realization states), {n_sub * 10} kHz RK4", ours,
+           f"dense realization + DOP853 (scaled from {RC_SHORT_S} s)", t_ref)
+
+
 def main() -> None:
     model, cfg, dm = _setup()
     t0 = time.perf_counter()
@@ -126,7 +145,7 @@ def main() -> None:
     report(f"15 s nonstationary closed loop, {n_sub * 10} kHz RK4 (target <= 0.3 s: {ok})",
            ours, "python-control (scaled from 1.5 s)", t_pc)
     report("same loop", ours, "solve_ivp LSODA (scaled from 1.5 s)", t_ivp)
-
+    rc_benchmark(model, cfg, dm)
 
 if __name__ == "__main__":
     main()
