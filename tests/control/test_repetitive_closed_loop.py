@@ -156,3 +156,16 @@ def test_rc_round_trip_through_the_design_artifact(designs, tmp_path):
     np.testing.assert_array_equal(back.frequency_response(f), rc.frequency_response(f))
     for a, b in zip(back.matrices(), rc.matrices(), strict=True):
         np.testing.assert_array_equal(a, b)
+
+
+def test_rc_leaving_the_valid_region_is_reported(actuator, designs):
+    """A 3 mm swing about x_peq = 2 mm: once the RC has learnt enough to drive the piston below
+    its seat the run stops with the code (never NaNs carried on)."""
+    from camless.actuator.nonlinear import VIOLATIONS
+
+    rc = designs["repetitive"]
+    ref = Reference(2e-3, 3e-3, 10.0, 0.0, 1.0, -np.pi / 2)
+    r = simulate(actuator, rc, ref, n_sub=2)
+    assert r.status in VIOLATIONS and r.status != 0
+    assert rc.period_samples - rc.delta < r.n_valid < r.t.size
+    assert np.all(np.isfinite(r.y[:r.n_valid])) and np.all(np.isnan(r.y[r.n_valid:]))
