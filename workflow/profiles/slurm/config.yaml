@@ -62,6 +62,7 @@ groups:
   identification_gfrf: identification_chain
   control_designs: control_chain
   control_run: control_chain
+  control_run_rc: control_chain
   control_order_sweep: control_chain
   control_error_gfrf: control_chain
   volterra_gfrf: volterra_analytic
@@ -153,13 +154,17 @@ set-resources:
     mem_mb: 1000
   # Control strand: the design stage solves the LMIs (Clarabel, ~5 s) and RC/margin grids; each
   # closed-loop run is < 1 s of numba but holds 15 s x 10 kHz traces; the order sweep re-designs
-  # and runs N = 1..6 (~30 s); the error-GFRF stage runs two smooth-orifice loops.
+  # and runs N = 1..6 (~30 s); the error-GFRF stage runs two smooth-orifice loops; the RC run
+  # is < 1 s (ring-buffer kernel) with one trace per dataset.
   control_designs:
     runtime: 10
     mem_mb: 2000
   control_run:
     runtime: 10
     mem_mb: 2000
+  control_run_rc:
+    runtime: 10
+    mem_mb: 1000
   control_order_sweep:
     runtime: 15
     mem_mb: 2000
