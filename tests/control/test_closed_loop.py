@@ -1,6 +1,9 @@
 """The compiled sampled-data loop against a tight-tolerance reference integrator, and the
 high-order internal model beating the low-order one on the nonlinear plant."""
 
+import dataclasses
+import re
+
 import numpy as np
 import pytest
 
@@ -72,3 +75,19 @@ def test_sensor_quantization_and_noise(actuator, designs, settings):
     assert 0 < np.std(r.y_measured - r.y) < 5e-6
     r2 = simulate(actuator, designs["low_order"], ref, n_sub=2, duration_s=0.2, sensor=s)
     np.testing.assert_array_equal(r.y_measured, r2.y_measured)
+
+
+def test_checked_names_the_run_the_time_and_the_violation():
+    from camless.actuator.nonlinear import VIOLATIONS
+    from camless.control.closed_loop import ClosedLoopResult
+
+    t = np.arange(10) * 1e-4
+    z = np.zeros(10)
+    ok = ClosedLoopResult(t=t, r=z, y=z, e=z, u=z, y_measured=z, frequency_hz=z, status=0,
+                          n_valid=10, state_min=np.zeros(5), state_max=np.zeros(5))
+    assert ok.checked("low order") is ok
+    code = next(c for c in VIOLATIONS if c != 0)
+    bad = dataclasses.replace(ok, status=code, n_valid=7)
+    with pytest.raises(RuntimeError, match=r"low order left the valid region at t = 0\.0007 s: "
+                       + re.escape(VIOLATIONS[code])):
+        bad.checked("low order")

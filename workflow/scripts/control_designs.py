@@ -12,13 +12,7 @@ import numpy as np
 from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, write_artifact
 from camless.control.cases import DESIGNS, design, design_model, plant_linear
-from camless.control.design import (
-    DesignError,
-    analyse,
-    closed_loop_eigenvalues,
-    controller_data,
-    margins,
-)
+from camless.control.design import analyse, analyse_repetitive, controller_data
 from camless.control.repetitive import repetitive_data
 from camless.runlog import stage_log
 
@@ -38,61 +32,24 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     out = {}
     for name in DESIGNS:
         ctrl, chk = design(name, dmodel, ctl)
-        data = {}
         if name == "repetitive":
-            G_true = Phi_p, Gam_p, C_p
-            z = np.exp(2j * np.pi * f * dt)
-            X = np.linalg.solve(z[:, None, None] * np.eye(5) - Phi_p,
-                                np.broadcast_to(Gam_p, (z.size, 5, 1)))
-            Gt = (C_p @ X)[:, 0, 0]
-            sgi = ctrl.small_gain_index(f, Gt)
-            if not sgi < 1:
-                raise DesignError(f"repetitive: small-gain index {sgi:.4g} >= 1 on the plant's "
-                                  "linearization: stability not shown")
-            # sampled-data loop with the RC's state-space realization (L + m + n_M states)
-            ev = closed_loop_eigenvalues(ctrl, None, Phi_p, Gam_p, C_p)
-            rho = float(np.max(np.abs(ev)))
-            if not rho < 1.0:
-                raise DesignError(f"repetitive: sampled-data closed loop unstable (spectral "
-                                  f"radius {rho:.9f}) although the small-gain index is {sgi:.4g}")
-            with np.errstate(divide="ignore"):
-                L = ctrl.frequency_response(f) * Gt
-                mg = margins(f, L)
+            res = analyse_repetitive(ctrl, Phi_p, Gam_p, C_p, f)
+            sgi, ev, rho = res["small_gain_index"], res["eigenvalues"], res["spectral_radius"][0]
             data = {
                 **repetitive_data(ctrl),
                 "analysis/small_gain_index": Data(sgi, "1",
                                                   "max |Q (1 - K_r M G)| (< 1: stable)"),
-                "analysis/eigenvalues": Data(ev[np.argsort(-np.abs(ev))][None, :], "1",
-                                             "discrete closed-loop eigenvalues [1, i] "
-                                             "(RC realized in state space)"),
-                "analysis/spectral_radius": Data([rho], "1", "max |z|"),
-                "analysis/gain_margin_db": Data([mg.gain_margin_db], "dB", "gain margin"),
-                "analysis/phase_margin_deg": Data([mg.phase_margin_deg], "deg", "phase margin"),
-                "analysis/peak_f1": Data([mg.peak_f1], "1", "max |F1| (4.21)"),
-                "analysis/peak_f1_hz": Data([mg.peak_f1_hz], "Hz", "where |F1| peaks"),
                 "bode/f": Data(fb, "Hz", "Bode axis of Fig. 4.3"),
                 "bode/C": Data(ctrl.frequency_response(fb), "mm/mm", "C(e^{j w dt}) of (4.27)"),
-                "analysis/f": Data(f, "Hz", "margin grid"),
-                "analysis/F1": Data((1 / (1 + L))[None, :], "1", "F1 (4.21) on the grid"),
             }
             log.info("repetitive: L = %d, m = %d, delta = %d, small gain %.3f, %d closed-loop "
                      "states, spectral radius %.7f (rho^L = %.4f), GM %.2f dB, PM %.1f deg, peak "
                      "|F1| %.3f", ctrl.period_samples, ctrl.q_order, ctrl.delta, sgi, ev.size, rho,
-                     rho**ctrl.period_samples, mg.gain_margin_db, mg.phase_margin_deg, mg.peak_f1)
+                     rho**ctrl.period_samples, res["gain_margin_db"][0],
+                     res["phase_margin_deg"][0], res["peak_f1"][0])
         else:
             res = analyse(ctrl, Phi_p, Gam_p, C_p, f)
             data = controller_data(ctrl)
-            data.update({
-                "analysis/f": Data(f, "Hz", "margin grid"),
-                "analysis/eigenvalues": Data(res["eigenvalues"], "1",
-                                             "discrete closed-loop eigenvalues [grid speed, i]"),
-                "analysis/spectral_radius": Data(res["spectral_radius"], "1", "max |z|"),
-                "analysis/gain_margin_db": Data(res["gain_margin_db"], "dB", "per grid speed"),
-                "analysis/phase_margin_deg": Data(res["phase_margin_deg"], "deg", "per speed"),
-                "analysis/peak_f1": Data(res["peak_f1"], "1", "max |F1| (4.21) per speed"),
-                "analysis/peak_f1_hz": Data(res["peak_f1_hz"], "Hz", "where |F1| peaks"),
-                "analysis/F1": Data(res["F1"], "1", "F1 (4.21) [grid speed, f]"),
-            })
             if name == "low_order":
                 data["bode/f"] = Data(fb, "Hz", "Bode axis of Fig. 4.3")
                 data["bode/C"] = Data(ctrl.frequency_response(ctrl.omega_grid[0], fb), "mm/mm",
@@ -115,6 +72,17 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                      np.array2string(res["gain_margin_db"], precision=2),
                      np.array2string(res["phase_margin_deg"], precision=1),
                      np.array2string(res["peak_f1"], precision=3))
+        data.update({  # the RC is time invariant: one "grid speed"
+            "analysis/f": Data(f, "Hz", "margin grid"),
+            "analysis/eigenvalues": Data(res["eigenvalues"], "1",
+                                         "discrete closed-loop eigenvalues [grid speed, i]"),
+            "analysis/spectral_radius": Data(res["spectral_radius"], "1", "max |z|"),
+            "analysis/gain_margin_db": Data(res["gain_margin_db"], "dB", "per grid speed"),
+            "analysis/phase_margin_deg": Data(res["phase_margin_deg"], "deg", "per speed"),
+            "analysis/peak_f1": Data(res["peak_f1"], "1", "max |F1| (4.21) per speed"),
+            "analysis/peak_f1_hz": Data(res["peak_f1_hz"], "Hz", "where |F1| peaks"),
+            "analysis/F1": Data(res["F1"], "1", "F1 (4.21) [grid speed, f]"),
+        })
         out[name] = data
     for name, path in zip(DESIGNS, snakemake.output, strict=True):
         write_artifact(path, stage=snakemake.rule,

@@ -8,7 +8,7 @@ beside the stored low-order design.
 
 import numpy as np
 
-from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator
+from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, read_artifact, write_artifact
 from camless.control.cases import design, design_model, metrics, reduction, reference
 from camless.control.closed_loop import simulate
@@ -32,15 +32,13 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     for case, hi_name in (("stationary", "high_order"), ("nonstationary", "tv_high_order")):
         ref = reference(ctl, case)
         after = ctl["reference"][case]["evaluate_after_s"]
-        res = simulate(model, controller_from_artifact(low[case]), ref, n_sub=n_sub)
+        res = simulate(model, controller_from_artifact(low[case]), ref, n_sub=n_sub).checked(
+            f"low order, {case}: the plant")
         m_low = metrics(res.t, res.e, res.u, after)
         red, mx, rms = [], [], []
         for N in orders:
             ctrl, _ = design(hi_name, dmodel, ctl, order=int(N))
-            res = simulate(model, ctrl, ref, n_sub=n_sub)
-            if res.status != 0:
-                raise RuntimeError(f"N = {N}, {case}: plant left its valid region "
-                                   f"({VIOLATIONS[res.status]})")
+            res = simulate(model, ctrl, ref, n_sub=n_sub).checked(f"N = {N}, {case}: the plant")
             m = metrics(res.t, res.e, res.u, after)
             red.append(reduction(m_low.max_error_m, m.max_error_m))
             mx.append(m.max_error_m)

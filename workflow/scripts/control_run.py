@@ -9,9 +9,9 @@ of control input and error over the evaluation window and their Gaussian STFT (4
 
 import numpy as np
 
-from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator
+from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, read_artifact, write_artifact
-from camless.control.cases import metrics, reduction, reference, stft_times
+from camless.control.cases import reduction, reference, run_data, stft_times
 from camless.control.closed_loop import simulate
 from camless.control.design import controller_from_artifact
 from camless.runlog import stage_log
@@ -40,33 +40,18 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         art = read_artifact(path, stage="control_designs", require=["controller/K_x"])
         ctrl = controller_from_artifact(art)
         res = simulate(model, ctrl, ref, n_sub=ctl["plant_substeps"][model.orifice],
-                       sensor=sensor, x_init=x_init)
-        if res.status != 0:
-            raise RuntimeError(f"{ctrl.name} on the {plant_name} plant left the valid region at "
-                               f"t = {res.n_valid * ctrl.dt_s:.4f} s: {VIOLATIONS[res.status]}")
-        m = metrics(res.t, res.e, res.u, after)
+                       sensor=sensor, x_init=x_init).checked(f"{ctrl.name} on the {plant_name} "
+                                                             f"plant")
+        m, f_dft, run = run_data(res, after, sp["f_max_Hz"], prefix=f"{label}/")
         mets[label] = m
         log.info("%s (%s) on %s, %s: max |e| %.4g mm, RMS %.4g mm, max |u| %.4g mm", label,
                  ctrl.name, plant_name, case, m.max_error_m * 1e3, m.rms_error_m * 1e3,
                  m.max_input_m * 1e3)
-        sel = res.t >= after
-        f, Ue = amplitude_spectrum(res.e[sel], ctrl.dt_s)
-        _, Uu = amplitude_spectrum(res.u[sel], ctrl.dt_s)
-        keep = f <= sp["f_max_Hz"]
         fs = np.linspace(0.0, sp["f_max_Hz"], sp["n_stft_frequencies"])
+        data.update(run)
         data.update({
             f"{label}/design": Data(ctrl.name, "", "design artifact name"),
-            f"{label}/y": Data(res.y, "m", "plant output x_p - x_peq (true)"),
             f"{label}/y_measured": Data(res.y_measured, "m", "output seen by the controller"),
-            f"{label}/e": Data(res.e, "m", "tracking error r - y (true)"),
-            f"{label}/u": Data(res.u, "m", "control input u = r_inner - x_peq"),
-            f"{label}/max_error": Data(m.max_error_m, "m", "max |e| after the transient"),
-            f"{label}/rms_error": Data(m.rms_error_m, "m", "RMS e after the transient"),
-            f"{label}/max_input": Data(m.max_input_m, "m", "max |u| after the transient"),
-            f"{label}/state_min": Data(res.state_min, "SI", "min of the plant state"),
-            f"{label}/state_max": Data(res.state_max, "SI", "max of the plant state"),
-            f"{label}/dft_e": Data(Ue[keep], "m", "DFT amplitude of e (evaluation window)"),
-            f"{label}/dft_u": Data(Uu[keep], "m", "DFT amplitude of u (evaluation window)"),
             f"{label}/stft_e": Data(np.abs(stft(res.e, ctrl.dt_s, times, fs,
                                                 sp["stft_width_s"])), "m",
                                     "|STFT| (4.11) of e [time, f]"),
@@ -74,7 +59,7 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
                                                 sp["stft_width_s"])), "m",
                                     "|STFT| (4.11) of u [time, f]"),
         })
-    _, Ur = amplitude_spectrum(res.r[sel], ctrl.dt_s)
+    f_r, Ur = amplitude_spectrum(res.r[res.t >= after], ctrl.dt_s)
     red = reduction(mets["low"].max_error_m, mets["high"].max_error_m)
     red_rms = reduction(mets["low"].rms_error_m, mets["high"].rms_error_m)
     log.info("reduction of the max error, high vs low order: %.1f %% (RMS %.1f %%)", red, red_rms)
@@ -82,8 +67,9 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
         "t": Data(res.t, "s", "control sample times"),
         "r": Data(res.r, "m", "reference deviation r - x_peq (4.28)"),
         "frequency": Data(res.frequency_hz, "Hz", "omega_1(t) / (2 pi)"),
-        "dft_f": Data(f[keep], "Hz", "DFT frequencies"),
-        "dft_r": Data(Ur[keep], "m", "DFT amplitude of r - x_peq (evaluation window)"),
+        "dft_f": Data(f_dft, "Hz", "DFT frequencies"),
+        "dft_r": Data(Ur[f_r <= sp["f_max_Hz"]], "m",
+                      "DFT amplitude of r - x_peq (evaluation window)"),
         "stft_t": Data(times, "s", "STFT window centres"),
         "stft_f": Data(fs, "Hz", "STFT frequencies"),
         "reduction_max": Data(red, "%", "100 (1 - max_high / max_low)"),

@@ -10,13 +10,12 @@ line has learnt anything) and DFT amplitude spectra over the evaluation window.
 
 import numpy as np
 
-from camless.actuator.nonlinear import VIOLATIONS, NonlinearActuator
+from camless.actuator.nonlinear import NonlinearActuator
 from camless.artifacts import Data, read_artifact, write_artifact
-from camless.control.cases import metrics, reference
+from camless.control.cases import reference, run_data
 from camless.control.closed_loop import simulate
 from camless.control.repetitive import repetitive_from_artifact
 from camless.runlog import stage_log
-from camless.spectral import amplitude_spectrum
 
 with stage_log(snakemake.log[0], snakemake.rule) as log:
     science = dict(snakemake.params.science)
@@ -29,37 +28,21 @@ with stage_log(snakemake.log[0], snakemake.rule) as log:
     rc = repetitive_from_artifact(art)
     ref = reference(ctl, case)
     after = ctl["reference"][case]["evaluate_after_s"]
-    res = simulate(model, rc, ref, n_sub=ctl["plant_substeps"][model.orifice])
-    if res.status != 0:
-        raise RuntimeError(f"repetitive control on the simulation plant, {case} reference, left "
-                           f"the valid region at t = {res.n_valid * rc.dt_s:.4f} s: "
-                           f"{VIOLATIONS[res.status]}")
-    m = metrics(res.t, res.e, res.u, after)
+    res = simulate(model, rc, ref, n_sub=ctl["plant_substeps"][model.orifice]).checked(
+        f"repetitive control on the simulation plant, {case} reference,")
+    m, f_dft, run = run_data(res, after, ctl["spectra"]["f_max_Hz"])
     first = float(np.max(np.abs(res.e[:rc.period_samples])))
     log.info("RC (L = %d, K_r = %g, m = %d, delta = %d) on simulation, %s: first period max |e| "
              "%.4g mm; after %.3g s max |e| %.4g mm, RMS %.4g mm, max |u| %.4g mm",
              rc.period_samples, rc.gain, rc.q_order, rc.delta, case, first * 1e3, after,
              m.max_error_m * 1e3, m.rms_error_m * 1e3, m.max_input_m * 1e3)
-    sel = res.t >= after
-    f, Ue = amplitude_spectrum(res.e[sel], rc.dt_s)
-    _, Uu = amplitude_spectrum(res.u[sel], rc.dt_s)
-    keep = f <= ctl["spectra"]["f_max_Hz"]
     data = {
+        **run,
         "t": Data(res.t, "s", "control sample times"),
         "r": Data(res.r, "m", "reference deviation r - x_peq (4.28)"),
         "frequency": Data(res.frequency_hz, "Hz", "omega_1(t) / (2 pi) of the reference"),
-        "y": Data(res.y, "m", "plant output x_p - x_peq"),
-        "e": Data(res.e, "m", "tracking error r - y"),
-        "u": Data(res.u, "m", "control input u = r_inner - x_peq"),
-        "max_error": Data(m.max_error_m, "m", "max |e| after the transient"),
-        "rms_error": Data(m.rms_error_m, "m", "RMS e after the transient"),
-        "max_input": Data(m.max_input_m, "m", "max |u| after the transient"),
         "first_period_max_error": Data(first, "m", "max |e| over the first period L dt"),
-        "state_min": Data(res.state_min, "SI", "min of the plant state"),
-        "state_max": Data(res.state_max, "SI", "max of the plant state"),
-        "dft_f": Data(f[keep], "Hz", "DFT frequencies"),
-        "dft_e": Data(Ue[keep], "m", "DFT amplitude of e (evaluation window)"),
-        "dft_u": Data(Uu[keep], "m", "DFT amplitude of u (evaluation window)"),
+        "dft_f": Data(f_dft, "Hz", "DFT frequencies"),
     }
     write_artifact(snakemake.output[0], stage=snakemake.rule, params=science,
                    code_sha256=snakemake.params.code, data=data,

@@ -22,7 +22,7 @@ from camless.control.lmi import DecayCheck, lmi_design
 from camless.control.repetitive import RepetitiveController, repetitive_design
 
 __all__ = ["DESIGNS", "STATIONARY", "TIME_VARYING", "TrackingMetrics", "design", "design_model",
-           "metrics",
+           "metrics", "run_data",
            "plant_linear", "reduction", "reference", "scheduling_grid", "stft_times"]
 
 #: stored designs: stationary (pole placement at the 10 Hz reference), RC, time varying (LMIs)
@@ -143,6 +143,39 @@ def metrics(t, e, u, evaluate_after_s: float) -> TrackingMetrics:
     e = np.asarray(e)[sel]
     return TrackingMetrics(float(np.max(np.abs(e))), float(np.sqrt(np.mean(e**2))),
                            float(np.max(np.abs(np.asarray(u)[sel]))))
+
+
+def run_data(res, evaluate_after_s: float, f_max_hz: float, prefix: str = ""):
+    """What every stored closed-loop run keeps of a :class:`~camless.control.closed_loop.
+    ClosedLoopResult`: output, error and input traces, :func:`metrics` after the transient, the
+    plant state's range and the DFT amplitudes of ``e`` and ``u`` over the evaluation window up
+    to ``f_max_hz``.
+
+    Returns ``(metrics, dft_f, data)``: the :class:`TrackingMetrics`, the kept DFT frequencies
+    [Hz] and a dict of :class:`camless.artifacts.Data` named ``prefix + name``.
+    """
+    from camless.artifacts import Data
+    from camless.spectral import amplitude_spectrum
+
+    m = metrics(res.t, res.e, res.u, evaluate_after_s)
+    sel = res.t >= evaluate_after_s
+    dt = float(res.t[1] - res.t[0])
+    f, Ue = amplitude_spectrum(res.e[sel], dt)
+    _, Uu = amplitude_spectrum(res.u[sel], dt)
+    keep = f <= f_max_hz
+    data = {
+        "y": Data(res.y, "m", "plant output x_p - x_peq (true)"),
+        "e": Data(res.e, "m", "tracking error r - y (true)"),
+        "u": Data(res.u, "m", "control input u = r_inner - x_peq"),
+        "max_error": Data(m.max_error_m, "m", "max |e| after the transient"),
+        "rms_error": Data(m.rms_error_m, "m", "RMS e after the transient"),
+        "max_input": Data(m.max_input_m, "m", "max |u| after the transient"),
+        "state_min": Data(res.state_min, "SI", "min of the plant state"),
+        "state_max": Data(res.state_max, "SI", "max of the plant state"),
+        "dft_e": Data(Ue[keep], "m", "DFT amplitude of e (evaluation window)"),
+        "dft_u": Data(Uu[keep], "m", "DFT amplitude of u (evaluation window)"),
+    }
+    return m, f[keep], {prefix + k: v for k, v in data.items()}
 
 
 def reduction(low: float, high: float) -> float:

@@ -52,8 +52,10 @@ def rc_against_internal_models(rc_stationary_m: float, low_m: float, high_m: flo
     - ``rc_fails_nonstationary``: RC's nonstationary max error over the low-order time-varying
       IM's [1]; holds if above 1 (the fixed period ``L`` cannot follow the sweep).
     """
-    red_rc = 100.0 * (1.0 - rc_stationary_m / low_m)
-    gap = red_rc - 100.0 * (1.0 - high_m / low_m)
+    from camless.control.cases import reduction
+
+    red_rc = reduction(low_m, rc_stationary_m)
+    gap = red_rc - reduction(low_m, high_m)
     ratio = rc_nonstationary_m / tv_low_m
     return {"rc_stationary_reduces_error": (red_rc, red_rc > 0),
             "rc_stationary_like_high_order": (gap, gap >= -gap_percent),

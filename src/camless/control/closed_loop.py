@@ -39,6 +39,7 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from camless.actuator.nonlinear import VIOLATIONS
 from camless.actuator.simulate import _rhs, _rk4_stages, _step_violation
 from camless.control.design import Controller
 from camless.control.exosystem import Reference
@@ -101,6 +102,31 @@ class ClosedLoopResult:
     state_min: np.ndarray
     state_max: np.ndarray
 
+    def checked(self, what: str) -> ClosedLoopResult:
+        """This result if the run stayed in the valid region; otherwise ``RuntimeError`` naming
+        ``what``, when it left and the violated condition."""
+        if self.status != 0:
+            dt = self.t[1] - self.t[0] if self.t.size > 1 else 0.0
+            raise RuntimeError(f"{what} left the valid region at t = {self.n_valid * dt:.4f} s: "
+                               f"{VIOLATIONS[self.status]}")
+        return self
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _ring_sum(buf, newest, lag, taps, acc):
+    """``acc + sum_j taps[j] w_{k - lag - j}`` of a ring buffer ``buf`` whose entry ``newest``
+    holds ``w_k`` (``lag + taps.size - 1 < buf.size``), summed in the order of ``j``."""
+    S = buf.size
+    i = newest - lag
+    if i < 0:
+        i += S
+    for j in range(taps.size):
+        acc += taps[j] * buf[i]
+        i -= 1
+        if i < 0:
+            i += S
+    return acc
+
 
 @numba.njit(cache=True, error_model="numpy")
 def _measure(y, noise_k, q_step, q_low, q_high):
@@ -111,6 +137,18 @@ def _measure(y, noise_k, q_step, q_low, q_high):
         ym = min(max(ym, q_low), q_high)
         ym = q_low + q_step * math.floor((ym - q_low) / q_step + 0.5)
     return ym
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _sample_error(x, k, r, noise, q_step, q_low, q_high, y_out, ym_out):
+    """Control sample ``k``: store the true output ``x[0]`` and the measured one
+    (:func:`_measure`), return the tracking error ``r_k - y_measured`` in mm (the controllers'
+    unit)."""
+    y = x[0]
+    ym = _measure(y, noise[k], q_step, q_low, q_high)
+    y_out[k] = y
+    ym_out[k] = ym
+    return (r[k] - ym) * 1e3
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -149,16 +187,11 @@ def _loop(prm, x_init, dt, n_sub, r, omega, noise, q_step, q_low, q_high,
     h = dt / n_sub
     xold = np.empty(5)
     stage = np.empty(5)
-    for j in range(5):
-        srange[0, j] = x[j]
-        srange[1, j] = x[j]
+    srange[0, :] = x
+    srange[1, :] = x
     for k in range(r.size):
         # ---- measurement and tracking error (controller works in mm)
-        y = x[0]
-        ym = _measure(y, noise[k], q_step, q_low, q_high)
-        y_out[k] = y
-        ym_out[k] = ym
-        e = (r[k] - ym) * 1e3
+        e = _sample_error(x, k, r, noise, q_step, q_low, q_high, y_out, ym_out)
         w = omega[k]
         # ---- scheduled gains (linear interpolation, clamped)
         if G == 1:
@@ -224,8 +257,7 @@ def _rc_loop(prm, x_init, dt, n_sub, r, noise, q_step, q_low, q_high,
     w_{k-lag_r-j}`` (``Q_c z^-(L - delta)``, ``lag_r = L - delta``); ``u_k = K_r M_c v_k`` with
     ``M_c = sum m_num_i z^-i / sum m_den_i z^-i`` in transposed direct form II.  All in mm.
     """
-    m2 = q_taps.size  # 2m + 1
-    mq = (m2 - 1) // 2
+    mq = (q_taps.size - 1) // 2  # m
     S = L + mq + 1
     buf = np.zeros(S)
     nb = m_num.size
@@ -234,37 +266,15 @@ def _rc_loop(prm, x_init, dt, n_sub, r, noise, q_step, q_low, q_high,
     h = dt / n_sub
     xold = np.empty(5)
     stage = np.empty(5)
-    for j in range(5):
-        srange[0, j] = x[j]
-        srange[1, j] = x[j]
+    srange[0, :] = x
+    srange[1, :] = x
     p = 0  # ring position of w_k
     for k in range(r.size):
-        y = x[0]
-        ym = _measure(y, noise[k], q_step, q_low, q_high)
-        y_out[k] = y
-        ym_out[k] = ym
-        e = (r[k] - ym) * 1e3
+        e = _sample_error(x, k, r, noise, q_step, q_low, q_high, y_out, ym_out)
         # ---- delay loop: w_k = e_k + Q z^-L w (lags L-m .. L+m, all in the past)
-        acc = e
-        i = p - (L - mq)
-        if i < 0:
-            i += S
-        for j in range(m2):
-            acc += q_taps[j] * buf[i]
-            i -= 1
-            if i < 0:
-                i += S
-        buf[p] = acc
+        buf[p] = _ring_sum(buf, p, L - mq, q_taps, e)
         # ---- v_k = Q_c z^-(L - delta) w (lag_r >= 0: may use w_k itself)
-        v = 0.0
-        i = p - lag_r
-        if i < 0:
-            i += S
-        for j in range(m2):
-            v += q_taps[j] * buf[i]
-            i -= 1
-            if i < 0:
-                i += S
+        v = _ring_sum(buf, p, lag_r, q_taps, 0.0)
         # ---- M_c (transposed direct form II, m_den[0] = 1)
         out = m_num[0] * v + s_m[0]
         for j in range(nb - 1):
@@ -284,8 +294,6 @@ def _rc_loop(prm, x_init, dt, n_sub, r, noise, q_step, q_low, q_high,
 def _rc_arrays(rc: RepetitiveController):
     """Kernel arguments of :func:`_rc_loop`: ``L``, binomial taps, ``L - delta``, ``K_r`` and
     ``M_c``'s coefficients in powers of ``z^-1``, normalized to ``den[0] = 1``."""
-    from scipy.stats import binom
-
     L, m, d = rc.period_samples, rc.q_order, rc.delta
     if L - m < 1 or d < m or d > L:
         raise ValueError(f"RC kernel needs m < L and m <= delta <= L, got L = {L}, m = {m}, "
@@ -296,8 +304,7 @@ def _rc_arrays(rc: RepetitiveController):
     den = np.concatenate([np.zeros(n - den.size), den])
     if den[0] == 0.0:
         raise ValueError("RC kernel: M_c is not proper")
-    taps = binom.pmf(np.arange(2 * m + 1), 2 * m, 0.5)
-    return (int(L), np.ascontiguousarray(taps), int(L - d), float(rc.gain),
+    return (int(L), np.ascontiguousarray(rc.q_taps()), int(L - d), float(rc.gain),
             np.ascontiguousarray(num / den[0]), np.ascontiguousarray(den / den[0]))
 
 
@@ -395,7 +402,7 @@ def simulate_reference(model, ctrl: Controller | RepetitiveController, reference
 
         Ac, Bc, Cc, Dc = ctrl.matrices()
         fixed = csr_array(Ac), Bc, Cc, Dc  # the same realization, stored sparse (speed only)
-    xc = np.zeros((fixed[0] if fixed is not None else ctrl.matrices(omega[0])[0]).shape[0])
+    xc = np.zeros(ctrl.matrices(omega[0])[0].shape[0] if fixed is None else fixed[0].shape[0])
     y = np.empty(K)
     u = np.empty(K)
     for k in range(K):

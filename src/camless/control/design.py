@@ -26,10 +26,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.signal import place_poles
 
-from camless.control.design_model import DesignModel
+from camless.control.design_model import DesignModel, siso_response
 from camless.control.internal_model import InternalModel
 
-__all__ = ["Controller", "DesignError", "Margins", "augmented", "closed_loop_eigenvalues",
+__all__ = ["Controller", "DesignError", "Margins", "analyse", "analyse_repetitive", "augmented",
+           "closed_loop_eigenvalues",
            "closed_loop_matrix",
            "loop_response", "margins", "observer_gain", "pole_placement_design"]
 
@@ -109,9 +110,7 @@ class Controller:
         """``C(e^{j 2 pi f dt})`` of the frozen controller, from e [mm] to u [mm]."""
         Ac, Bc, Cc, _ = self.matrices(omega)
         z = np.exp(2j * np.pi * np.atleast_1d(np.asarray(f_hz, float)) * self.dt_s)
-        X = np.linalg.solve(z[:, None, None] * np.eye(Ac.shape[0]) - Ac,
-                            np.broadcast_to(Bc, (z.size,) + Bc.shape))
-        return (Cc @ X)[:, 0, 0]
+        return siso_response(Ac, Bc, Cc, z)
 
 
 def augmented(Phi, Gamma, C, internal_model: InternalModel, omega: float, dt_s: float):
@@ -214,11 +213,7 @@ def closed_loop_eigenvalues(ctrl: Controller, omega: float, Phi_p: np.ndarray,
 def loop_response(ctrl: Controller, omega: float, Phi_p, Gamma_p, C_p, f_hz) -> np.ndarray:
     """Loop transfer ``L = C(z) G(z)`` on ``z = exp(j 2 pi f dt)`` (discrete plant)."""
     z = np.exp(2j * np.pi * np.asarray(f_hz, float) * ctrl.dt_s)
-    n = Phi_p.shape[0]
-    X = np.linalg.solve(z[:, None, None] * np.eye(n) - Phi_p,
-                        np.broadcast_to(Gamma_p, (z.size,) + Gamma_p.shape))
-    G = (C_p @ X)[:, 0, 0]
-    return ctrl.frequency_response(omega, f_hz) * G
+    return ctrl.frequency_response(omega, f_hz) * siso_response(Phi_p, Gamma_p, C_p, z)
 
 
 @dataclass(frozen=True)
@@ -354,3 +349,38 @@ def analyse(ctrl: Controller, Phi_p, Gamma_p, C_p, f_hz) -> dict:
             out[k].append(getattr(mg, k))
         out["F1"].append(1.0 / (1.0 + L))
     return {k: np.array(v) for k, v in out.items()}
+
+
+def analyse_repetitive(rc, Phi_p, Gamma_p, C_p, f_hz) -> dict:
+    """:func:`analyse` for the robust RC (4.27) (time invariant: one "grid speed"), plus the
+    small-gain index ``max |Q (1 - K_r M G)|`` on the plant ``(Phi_p, Gamma_p, C_p)``.
+
+    The eigenvalues are those of the RC's ``L + m + n_M``-state realization in the sampled-data
+    loop.  Returns the keys of :func:`analyse` (leading axis of length 1) and
+    ``small_gain_index``.
+
+    Raises
+    ------
+    DesignError
+        If the small-gain index is not below 1 (stability not shown) or the loop is unstable.
+    """
+    z = np.exp(2j * np.pi * np.asarray(f_hz, float) * rc.dt_s)
+    g_true = siso_response(Phi_p, Gamma_p, C_p, z)
+    sgi = rc.small_gain_index(f_hz, g_true)
+    if not sgi < 1:
+        raise DesignError(f"repetitive: small-gain index {sgi:.4g} >= 1 on the plant's "
+                          "linearization: stability not shown")
+    ev = closed_loop_eigenvalues(rc, None, Phi_p, Gamma_p, C_p)
+    rho = float(np.max(np.abs(ev)))
+    if not rho < 1.0:
+        raise DesignError(f"repetitive: sampled-data closed loop unstable (spectral "
+                          f"radius {rho:.9f}) although the small-gain index is {sgi:.4g}")
+    with np.errstate(divide="ignore"):
+        L = rc.frequency_response(f_hz) * g_true
+        mg = margins(f_hz, L)
+    out = {"small_gain_index": sgi, "eigenvalues": ev[np.argsort(-np.abs(ev))][None, :],
+           "spectral_radius": np.array([rho]), "F1": (1 / (1 + L))[None, :]}
+    for k in ("gain_margin_db", "gain_margin_hz", "phase_margin_deg", "phase_margin_hz",
+              "peak_f1", "peak_f1_hz"):
+        out[k] = np.array([getattr(mg, k)])
+    return out

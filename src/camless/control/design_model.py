@@ -21,7 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import expm
 
-__all__ = ["DesignModel", "analytic_design_model", "identified_design_model", "zoh"]
+__all__ = ["DesignModel", "analytic_design_model", "identified_design_model", "resolvent",
+           "siso_response", "zoh"]
 
 #: scaled plant coordinates of the analytic model: mm, 0.1 m/s, MPa, mm, 0.1 m/s
 STATE_SCALE = (1e-3, 0.1, 1e6, 1e-3, 0.1)
@@ -62,14 +63,24 @@ class DesignModel:
     def frequency_response(self, f_hz) -> np.ndarray:
         """``C (j 2 pi f I - A)^-1 B`` [mm/mm]."""
         f = np.atleast_1d(np.asarray(f_hz, dtype=float))
-        s = 2j * np.pi * f
-        X = np.linalg.solve(s[:, None, None] * np.eye(self.n) - self.A,
-                            np.broadcast_to(self.B, (f.size, self.n, 1)))
-        return (self.C @ X)[:, 0, 0]
+        return siso_response(self.A, self.B, self.C, 2j * np.pi * f)
 
     def discrete(self, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
         """Exact zero-order-hold ``Phi``, ``Gamma`` at sample time ``dt_s``."""
         return zoh(self.A, self.B, dt_s)
+
+
+def resolvent(A: np.ndarray, B: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """``(s_i I - A)^-1 B`` at every point ``s_i`` (``s = j omega`` of a continuous model or
+    ``z = e^{j omega dt}`` of a discrete one), shape ``(F, n, m)``."""
+    s = np.asarray(s)
+    return np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
+                           np.broadcast_to(B, (s.size,) + B.shape))
+
+
+def siso_response(A: np.ndarray, B: np.ndarray, C: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """``C (s_i I - A)^-1 B`` of a single-input single-output model, shape ``(F,)``."""
+    return (C @ resolvent(A, B, s))[:, 0, 0]
 
 
 def zoh(A: np.ndarray, B: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:

@@ -25,27 +25,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from camless.control.design import Controller
+from camless.control.design import Controller, closed_loop_matrix
+from camless.control.design_model import resolvent
 
 __all__ = ["ErrorGFRF", "inverse_controller", "predicted_error_spectrum"]
 
 
 def inverse_controller(ctrl: Controller, omega: float, Phi_p, Gamma_p, C_p, f_hz) -> np.ndarray:
     """``1 / C(jw)`` of the held controller (ZOH factor included), finite everywhere."""
-    Ac, Bc, Cc, _ = ctrl.matrices(omega)
+    Ac, Bc, Cc, _ = ctrl.matrices(omega)  # D_c = 0 for an internal-model design
     n, m = Phi_p.shape[0], Ac.shape[0]
-    A = np.zeros((n + m, n + m))
-    A[:n, :n] = Phi_p
-    A[:n, n:] = Gamma_p @ Cc
-    A[n:, :n] = -Bc @ C_p
-    A[n:, n:] = Ac
+    A = closed_loop_matrix(ctrl, omega, Phi_p, Gamma_p, C_p)
     B = np.concatenate([np.zeros(n), Bc[:, 0]])[:, None]     # r enters through e = r - y
     Ce = np.concatenate([-C_p[0], np.zeros(m)])              # e = r - C_p x (+ r)
     Cu = np.concatenate([np.zeros(n), Cc[0]])
     f = np.atleast_1d(np.asarray(f_hz, dtype=float))
     z = np.exp(2j * np.pi * f * ctrl.dt_s)
-    X = np.linalg.solve(z[:, None, None] * np.eye(n + m) - A, np.broadcast_to(B, (z.size,) +
-                                                                               B.shape))[..., 0]
+    X = resolvent(A, B, z)[..., 0]
     F1d = 1.0 + X @ Ce
     U1d = X @ Cu
     wdt = 2 * np.pi * f * ctrl.dt_s

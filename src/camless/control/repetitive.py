@@ -32,7 +32,7 @@ from scipy.linalg import eig
 from scipy.signal import tf2ss
 from scipy.stats import binom
 
-from camless.control.design_model import DesignModel
+from camless.control.design_model import DesignModel, siso_response
 
 __all__ = ["RepetitiveController", "binomial_order", "discrete_zeros", "repetitive_data",
            "repetitive_design", "repetitive_from_artifact"]
@@ -85,11 +85,7 @@ class RepetitiveController:
 
     def plant(self, f_hz) -> np.ndarray:
         """Design model's ``G(e^{j theta})``."""
-        z = self._z(f_hz)
-        n = self.Phi.shape[0]
-        X = np.linalg.solve(z[:, None, None] * np.eye(n) - self.Phi,
-                            np.broadcast_to(self.Gamma, (z.size,) + self.Gamma.shape))
-        return (self.C @ X)[:, 0, 0]
+        return siso_response(self.Phi, self.Gamma, self.C, self._z(f_hz))
 
     def q(self, f_hz) -> np.ndarray:
         """``Q(e^{j theta}) = cos(theta/2)^(2m)`` (real, zero phase)."""
@@ -112,6 +108,12 @@ class RepetitiveController:
         z = self._z(f_hz)
         qz = self.q(f_hz) * z ** (-self.period_samples)
         return self.gain * self.m(f_hz) * qz / (1.0 - qz)
+
+    def q_taps(self) -> np.ndarray:
+        """Taps of the causal ``Q_c = (1 + z^-1)^(2m) / 4^m = z^-m Q``, lags ``0..2m`` (binomial
+        weights, computed without overflow)."""
+        m = self.q_order
+        return binom.pmf(np.arange(2 * m + 1), 2 * m, 0.5)
 
     def m_causal_tf(self) -> tuple[np.ndarray, np.ndarray]:
         """``M_c(z) = z^-(delta - m) M(z)`` as ``(num, den)`` in descending powers of ``z``.
@@ -146,7 +148,7 @@ class RepetitiveController:
         L, m, d = self.period_samples, self.q_order, self.delta
         if L - m < 1:
             raise ValueError(f"RC realization needs L - m >= 1, got L = {L}, m = {m}")
-        q = binom.pmf(np.arange(2 * m + 1), 2 * m, 0.5)  # (1 + z^-1)^(2m) / 4^m, no overflow
+        q = self.q_taps()
         N = L + m  # register length: largest lag of w is L - m + 2m
         h_v = np.zeros(N)
         h_v[L - m - 1:L + m] = q  # w_k = e_k + h_v . X_k (lags L-m .. L+m)

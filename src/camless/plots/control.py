@@ -68,6 +68,18 @@ def _dft_rows(axs, f, dft_r, low, high):
     axs[2].set_xlabel("frequency [Hz]")
 
 
+def _label_rows(ax, dft_col: int, title: str) -> None:
+    """Axis labels of the trace columns and the DFT column ``dft_col``, legend and title of
+    Figs. 4.4-4.6/4.8."""
+    ax[0, 0].set_ylabel("r - x_peq, y [mm]")
+    ax[1, 0].set_ylabel("u [mm]")
+    ax[2, 0].set_ylabel("e [mm]")
+    ax[1, dft_col].set_ylabel("|DFT u| [mm]")
+    ax[2, dft_col].set_ylabel("|DFT e| [mm]")
+    ax[0, 0].legend(loc="upper right", fontsize=7)
+    ax[0, 0].set_title(title)
+
+
 def fig_4_4_stationary(t, r, low, high, f, dft_r, window, title):
     """Figs. 4.4/4.5: time traces (left) and DFTs (right) of reference, control input, error
     (evaluation window; ``dft_r`` the reference's DFT [m]).
@@ -77,13 +89,7 @@ def fig_4_4_stationary(t, r, low, high, f, dft_r, window, title):
     fig, ax = new_figure(3, 2, width_in=8.0, height_in=6.4)
     _time_rows(ax[:, 0], t, r, low, high, window)
     _dft_rows(ax[:, 1], f, dft_r, low, high)
-    ax[0, 0].set_ylabel("r - x_peq, y [mm]")
-    ax[1, 0].set_ylabel("u [mm]")
-    ax[2, 0].set_ylabel("e [mm]")
-    ax[1, 1].set_ylabel("|DFT u| [mm]")
-    ax[2, 1].set_ylabel("|DFT e| [mm]")
-    ax[0, 0].legend(loc="upper right", fontsize=7)
-    ax[0, 0].set_title(title)
+    _label_rows(ax, 1, title)
     return fig
 
 
@@ -93,13 +99,7 @@ def fig_4_6_nonstationary(t, r, low, high, f, dft_r, windows, title):
     for j, w in enumerate(windows):
         _time_rows(ax[:, j], t, r, low, high, w)
     _dft_rows(ax[:, 2], f, dft_r, low, high)
-    ax[0, 0].set_ylabel("r - x_peq, y [mm]")
-    ax[1, 0].set_ylabel("u [mm]")
-    ax[2, 0].set_ylabel("e [mm]")
-    ax[1, 2].set_ylabel("|DFT u| [mm]")
-    ax[2, 2].set_ylabel("|DFT e| [mm]")
-    ax[0, 0].legend(loc="upper right", fontsize=7)
-    ax[0, 0].set_title(title)
+    _label_rows(ax, 2, title)
     return fig
 
 
