@@ -6,6 +6,8 @@ from pathlib import Path
 
 import pytest
 
+from camless.localrules import is_local_rule
+
 REPO = Path(__file__).resolve().parents[2]
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 
@@ -60,12 +62,6 @@ def test_slurm_profile_survives_clusters_without_accounting():
     assert profile["set-resource-scopes"]["cpus_per_task"] == "local"
 
 
-def _is_local(rule):
-    """The naming rule of ``run_small_stages_locally`` (workflow/rules/common.smk)."""
-    return (rule == "all" or rule == "coverage" or rule.endswith("_table")
-            or rule.startswith(("plot_", "claims", "report_table_")))
-
-
 def test_slurm_profile_batches_every_stage(tmp_path):
     """No stage is a batch job of its own: each is a local rule or in a group, sweeps are
     bundled, and the groups plan without a cycle also when the engine takes eta from imaging
@@ -74,9 +70,9 @@ def test_slurm_profile_batches_every_stage(tmp_path):
 
     profile = yaml.safe_load((REPO / "workflow/profiles/slurm/config.yaml").read_text())
     rules = _rule_names()
-    ungrouped = {r for r in rules if not _is_local(r)} - set(profile["groups"])
+    ungrouped = {r for r in rules if not is_local_rule(r)} - set(profile["groups"])
     assert not ungrouped, f"stages that would each be a batch job: {sorted(ungrouped)}"
-    assert not {r for r in profile["groups"] if _is_local(r)}, "a local rule in a group"
+    assert not {r for r in profile["groups"] if is_local_rule(r)}, "a local rule in a group"
     assert set(profile["group-components"]) <= set(profile["groups"].values())
     for group in ("engine_sweep", "volterra_sweeps"):  # the scalable sweeps stay spread out
         assert 1 < profile["group-components"][group] <= 8

@@ -10,6 +10,7 @@ from snakemake.io import is_flagged
 from camless.codehash import code_sha256
 from camless.config import ConfigError, load_schema, validate_config
 from camless.config.registry import cross_checks
+from camless.localrules import is_local_rule
 from camless.params_digest import digest  # noqa: F401  (rules: science=digest({...}))
 
 ROOT = Path(workflow.basedir)
@@ -54,19 +55,10 @@ def default_targets():
 
 
 def run_small_stages_locally():
-    """Make ``all`` and every figure, claims and table stage a local rule.
-
-    Local: every ``plot_*``, ``claims*`` and ``report_table_*`` rule, ``coverage`` and the
-    ``*_table`` summaries.  On a cluster these second-long, 1-CPU stages then run on the
-    submitting host inside the main Snakemake process, instead of each paying a batch job's
-    start and two parses of this Snakefile (the job and its step); locally nothing changes.  By
-    name, so a new strand's stages follow without an edit.  The SLURM profile caps them with
-    ``local-cores``.
-    """
-    small = [r.name for r in workflow.rules
-             if r.name.startswith(("plot_", "claims", "report_table_"))
-             or r.name == "coverage" or r.name.endswith("_table")]
-    workflow.localrules("all", *small)
+    """Make the figure, claims and table stages local rules (:func:`camless.localrules.
+    is_local_rule`); locally nothing changes, on a cluster they run on the submitting host
+    inside the main Snakemake process, capped by the SLURM profile's ``local-cores``."""
+    workflow.localrules(*(r.name for r in workflow.rules if is_local_rule(r.name)))
 
 
 _RUN_STARTED = time.time()
