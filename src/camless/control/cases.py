@@ -14,12 +14,14 @@ import numpy as np
 
 from camless.actuator.linear import linearize
 from camless.actuator.nonlinear import NonlinearActuator
+from camless.artifacts import Data
 from camless.control.design import Controller, pole_placement_design
 from camless.control.design_model import DesignModel, analytic_design_model
 from camless.control.exosystem import Reference
 from camless.control.internal_model import InternalModel
 from camless.control.lmi import DecayCheck, lmi_design
 from camless.control.repetitive import RepetitiveController, repetitive_design
+from camless.spectral import amplitude_spectrum
 
 __all__ = ["DESIGNS", "STATIONARY", "TIME_VARYING", "TrackingMetrics", "design", "design_model",
            "metrics", "run_data",
@@ -154,9 +156,6 @@ def run_data(res, evaluate_after_s: float, f_max_hz: float, prefix: str = ""):
     Returns ``(metrics, dft_f, data)``: the :class:`TrackingMetrics`, the kept DFT frequencies
     [Hz] and a dict of :class:`camless.artifacts.Data` named ``prefix + name``.
     """
-    from camless.artifacts import Data
-    from camless.spectral import amplitude_spectrum
-
     m = metrics(res.t, res.e, res.u, evaluate_after_s)
     sel = res.t >= evaluate_after_s
     dt = float(res.t[1] - res.t[0])

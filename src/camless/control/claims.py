@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from camless.control.cases import reduction
+
 __all__ = ["RC_GAP_PERCENT", "harmonic_peaks", "rc_against_internal_models", "sweep_grows"]
 
 
@@ -52,8 +54,6 @@ def rc_against_internal_models(rc_stationary_m: float, low_m: float, high_m: flo
     - ``rc_fails_nonstationary``: RC's nonstationary max error over the low-order time-varying
       IM's [1]; holds if above 1 (the fixed period ``L`` cannot follow the sweep).
     """
-    from camless.control.cases import reduction
-
     red_rc = reduction(low_m, rc_stationary_m)
     gap = red_rc - reduction(low_m, high_m)
     ratio = rc_nonstationary_m / tv_low_m
